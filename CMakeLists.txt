@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(undex VERSION 0.1.0 DESCRIPTION "SPH hydrocode for underwater explosions" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+option(UNDEX_WERROR "Treat warnings as errors" OFF)
+option(UNDEX_BUILD_TESTS "Build the unit and validation tests" ON)
+option(UNDEX_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# Dependencies: all from Debian packages, nothing downloaded at build time.
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(OpenMP REQUIRED)
+
+add_library(undex_warnings INTERFACE)
+target_compile_options(undex_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion $<$<BOOL:${UNDEX_WERROR}>:-Werror>)
+if(UNDEX_SANITIZE)
+  target_compile_options(undex_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(undex_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+configure_file(src/core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/core/version.hpp @ONLY)
+
+file(GLOB_RECURSE UNDEX_LIB_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_SOURCE_DIR}/src/*.cpp)
+list(FILTER UNDEX_LIB_SOURCES EXCLUDE REGEX ".*/src/app/.*")
+
+add_library(undex_lib STATIC ${UNDEX_LIB_SOURCES})
+target_include_directories(undex_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(undex_lib PUBLIC tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json
+                      OpenMP::OpenMP_CXX PRIVATE undex_warnings)
+
+file(GLOB UNDEX_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
+add_executable(undex ${UNDEX_APP_SOURCES})
+target_link_libraries(undex PRIVATE undex_lib CLI11::CLI11 undex_warnings)
+
+if(UNDEX_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

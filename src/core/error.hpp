@@ -1,0 +1,49 @@
+// Errors with context: what went wrong, where, and what to do about it.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace undex {
+
+/// A problem in a case file or a --set override: names the source, line, key and reason.
+class CaseError : public std::runtime_error {
+ public:
+  CaseError(std::string source, int line, std::string key, std::string reason,
+            std::string suggestion = {})
+      : std::runtime_error(format(source, line, key, reason, suggestion)),
+        source_(std::move(source)),
+        line_(line),
+        key_(std::move(key)),
+        reason_(std::move(reason)) {}
+
+  const std::string& source() const { return source_; }
+  int line() const { return line_; }
+  const std::string& key() const { return key_; }
+  const std::string& reason() const { return reason_; }
+
+ private:
+  static std::string format(const std::string& source, int line, const std::string& key,
+                            const std::string& reason, const std::string& suggestion) {
+    std::string s = source;
+    if (line > 0) s += ":" + std::to_string(line);
+    s += ": ";
+    if (!key.empty()) s += "key '" + key + "': ";
+    s += reason;
+    if (!suggestion.empty()) s += " (" + suggestion + ")";
+    return s;
+  }
+
+  std::string source_;
+  int line_;
+  std::string key_;
+  std::string reason_;
+};
+
+/// A run that went unstable (NaN, negative density, collapsing time step).
+class InstabilityError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace undex

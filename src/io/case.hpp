@@ -1,0 +1,136 @@
+// The validated case: everything a run needs, in SI units, read from a TOML case file.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "eos/eos.hpp"
+
+namespace undex {
+
+/// Coordinates of the particles' space and the radial index α of DESIGN §2.
+enum class GeometryType {
+  Planar,        ///< 1D, x, α = 0
+  Cylindrical,   ///< 1D, r, α = 1
+  Spherical,     ///< 1D, r, α = 2
+  Cartesian2D,   ///< 2D, (x, y), α = 0
+  Axisymmetric,  ///< 2D, (r, z), α = 1
+  Cartesian3D,   ///< 3D, (x, y, z), α = 0
+};
+
+int dimension(GeometryType g);
+int radialIndex(GeometryType g);
+/// Axis names used in case-file keys and snapshot columns: {"x"}, {"r"}, {"r","z"}, ...
+std::vector<std::string> axisNames(GeometryType g);
+/// The case-file spelling: "planar", "cylindrical", "spherical", "cartesian-2d",
+/// "axisymmetric", "cartesian-3d".
+std::string geometryName(GeometryType g);
+
+struct GeometrySpec {
+  GeometryType type = GeometryType::Planar;
+  std::vector<double> min;  ///< domain lower corner, one entry per axis [m]
+  std::vector<double> max;  ///< domain upper corner [m]
+};
+
+struct TimeSpec {
+  double start = 0.0;       ///< [s]
+  double end = 0.0;         ///< [s], required, > start
+  double cfl = 0.3;         ///< Courant number C of DESIGN §2
+  double accelFactor = 0.25;  ///< dt ≤ accelFactor √(h/|a|)
+  double dtMax = 0.0;       ///< upper bound on dt [s]; 0 means none
+  long maxSteps = 0;        ///< stop after this many steps; 0 means no limit
+  /// The run stops as unstable when dt falls below dtCollapse × (first dt).
+  double dtCollapse = 1e-6;
+};
+
+struct OutputSpec {
+  std::vector<double> times;  ///< snapshot times [s], ascending, within [start, end]
+  double interval = 0.0;      ///< also a snapshot every interval [s]; 0 means none
+  bool initial = true;        ///< write a snapshot at the start time
+  bool final = true;          ///< write a snapshot at the end time
+  double progressSeconds = 2.0;  ///< wall seconds between progress lines
+};
+
+struct ParticlesSpec {
+  double dx = 0.0;          ///< initial spacing [m], required
+  double hFactor = 1.6;     ///< h0 = hFactor · dx (DESIGN §2)
+};
+
+enum class Formulation {
+  Mls,           ///< the paper's MLS form, Eq. 6 with DESIGN's signs
+  Conservative,  ///< standard SPH with symmetric pair forces
+};
+
+struct SolverSpec {
+  Formulation formulation = Formulation::Mls;
+  /// Above this 1-norm condition estimate of M_i the particle falls back to the kernel gradient.
+  double mlsConditionLimit = 1e8;
+};
+
+/// Monaghan-type artificial viscosity coefficients (paper Eq. 7); pairs use the mean.
+struct ViscositySpec {
+  double alpha = 1.0;
+  double beta = 2.0;
+  double eta = 0.01;
+};
+
+struct MaterialSpec {
+  std::string name;
+  Eos eos;
+  ViscositySpec viscosity;
+};
+
+/// An axis-aligned box filled with one material in one state. Later regions overwrite
+/// earlier ones where they overlap.
+struct RegionSpec {
+  std::string material;
+  std::vector<double> boxMin;  ///< [m]
+  std::vector<double> boxMax;  ///< [m]
+  double density = 0.0;        ///< [kg/m³]
+  std::vector<double> velocity;  ///< [m/s], one per axis (zeros if not given)
+  std::optional<double> pressure;  ///< [Pa]; exactly one of pressure and energy
+  std::optional<double> energy;    ///< specific internal energy [J/kg]
+  /// Width of the tanh edge of the region, in units of particles.dx; 0 = sharp.
+  /// Faces that lie on the domain boundary stay sharp.
+  double edgeSmoothing = 0.0;
+};
+
+enum class BoundaryKind {
+  Open,  ///< nothing: a free surface
+  Wall,  ///< rigid mirror wall at the domain face
+};
+
+struct BoundarySpec {
+  BoundaryKind kind = BoundaryKind::Open;
+};
+
+struct CaseSpec {
+  std::string source;  ///< the case file's path, for messages
+  std::string name;    ///< case name (the file stem unless `name` is given)
+  GeometrySpec geometry;
+  TimeSpec time;
+  OutputSpec output;
+  ParticlesSpec particles;
+  SolverSpec solver;
+  std::vector<MaterialSpec> materials;
+  std::vector<RegionSpec> regions;
+  /// boundaries[axis][side], side 0 = min face, 1 = max face.
+  std::array<std::array<BoundarySpec, 2>, 3> boundaries{};
+};
+
+/// Read, override and validate a case file. `overrides` are "dotted.key=VALUE" strings
+/// (VALUE in TOML syntax, e.g. time.end=0.1, output.times=[0.1,0.2], regions.0.density=2).
+/// Throws CaseError naming the file (or "--set"), the line, the key and the reason.
+CaseSpec readCaseFile(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// Same, from text; `sourceName` is what error messages call it.
+CaseSpec readCaseText(const std::string& text, const std::string& sourceName,
+                      const std::vector<std::string>& overrides = {});
+
+/// The resolved case (every key, defaults filled in) as TOML text that reads back
+/// to the same CaseSpec.
+std::string resolvedCaseToml(const CaseSpec& c);
+
+}  // namespace undex

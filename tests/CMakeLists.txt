@@ -1,0 +1,10 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB_RECURSE UNDEX_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(undex_tests ${UNDEX_TEST_SOURCES})
+target_link_libraries(undex_tests PRIVATE undex_lib GTest::gtest GTest::gtest_main undex_warnings)
+target_include_directories(undex_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(undex_tests PRIVATE UNDEX_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                           UNDEX_BINARY_DIR="${CMAKE_BINARY_DIR}")
+gtest_discover_tests(undex_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
