@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <fmt/format.h>
+
 namespace undex {
 
 /// A problem in a case file or a --set override: names the source, line, key and reason.
@@ -25,13 +27,9 @@ class CaseError : public std::runtime_error {
  private:
   static std::string format(const std::string& source, int line, const std::string& key,
                             const std::string& reason, const std::string& suggestion) {
-    std::string s = source;
-    if (line > 0) s += ":" + std::to_string(line);
-    s += ": ";
-    if (!key.empty()) s += "key '" + key + "': ";
-    s += reason;
-    if (!suggestion.empty()) s += " (" + suggestion + ")";
-    return s;
+    return fmt::format("{}{}: {}{}{}", source, line > 0 ? fmt::format(":{}", line) : std::string(),
+                       key.empty() ? std::string() : fmt::format("key '{}': ", key), reason,
+                       suggestion.empty() ? std::string() : fmt::format(" ({})", suggestion));
   }
 
   std::string source_;

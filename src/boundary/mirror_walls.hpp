@@ -1,0 +1,72 @@
+// Rigid mirror walls: dummy particles rebuilt every step from the real ones near a wall.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "core/particles.hpp"
+
+namespace undex {
+
+/// An axis-aligned plane x_axis = position. side 0: the fluid lies above (a "min" face);
+/// side 1: the fluid lies below (a "max" face).
+struct MirrorPlane {
+  int axis = 0;
+  double position = 0.0;
+  int side = 0;
+  double velocity = 0.0;  ///< normal velocity of the wall [m/s] (0: fixed)
+};
+
+/// Mirror particles for a set of planes (DESIGN §2, Boundaries): position reflected,
+/// normal velocity v_n' = 2 v_wall − v_n, ρ, p, e, h, m copied. Planes are processed in
+/// order and each mirrors the real particles and the mirrors of the planes before it,
+/// so corners of orthogonal walls are filled.
+template <int D>
+class MirrorWalls {
+ public:
+  MirrorWalls() = default;
+  explicit MirrorWalls(std::vector<MirrorPlane> planes) : planes_(std::move(planes)) {}
+
+  const std::vector<MirrorPlane>& planes() const { return planes_; }
+  bool empty() const { return planes_.empty(); }
+
+  /// Rebuild the mirror particles after the real ones; `reach` is the largest distance
+  /// from a wall at which a particle can be a neighbour of a particle across it.
+  void build(Particles<D>& P, double reach) const {
+    P.resizeState(P.nReal);
+    for (const auto& w : planes_) {
+      const std::size_t n = P.size();
+      for (std::size_t j = 0; j < n; ++j) {
+        const double d = w.side == 0 ? P.x[w.axis][j] - w.position : w.position - P.x[w.axis][j];
+        if (d < 0.0 || d >= reach) continue;
+        const std::size_t g = P.size();
+        P.resizeState(g + 1);
+        P.copyState(j, g);
+        P.x[w.axis][g] = 2.0 * w.position - P.x[w.axis][j];
+        P.v[w.axis][g] = 2.0 * w.velocity - P.v[w.axis][j];
+      }
+    }
+  }
+
+  /// A real particle that has crossed a wall is put back: position reflected, normal
+  /// velocity reversed. Returns how many were put back (a sign of too large a step).
+  std::size_t reflectCrossings(Particles<D>& P) const {
+    std::size_t crossed = 0;
+    for (const auto& w : planes_) {
+      for (std::size_t i = 0; i < P.nReal; ++i) {
+        double& xi = P.x[w.axis][i];
+        const bool out = w.side == 0 ? xi < w.position : xi > w.position;
+        if (!out) continue;
+        xi = 2.0 * w.position - xi;
+        P.v[w.axis][i] = 2.0 * w.velocity - P.v[w.axis][i];
+        ++crossed;
+      }
+    }
+    return crossed;
+  }
+
+ private:
+  std::vector<MirrorPlane> planes_;
+};
+
+}  // namespace undex

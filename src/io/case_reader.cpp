@@ -1,0 +1,337 @@
+// Case file (TOML) → validated CaseSpec. The schema and every message are documented in
+// docs/case-file.md; keep the two in step.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include "core/error.hpp"
+#include "io/case.hpp"
+#include "io/case_overrides.hpp"
+#include "io/eos_reader.hpp"
+#include "io/toml_table_reader.hpp"
+
+namespace undex {
+
+namespace {
+
+constexpr GeometryType kGeometries[] = {
+    GeometryType::Planar,      GeometryType::Cylindrical,  GeometryType::Spherical,
+    GeometryType::Cartesian2D, GeometryType::Axisymmetric, GeometryType::Cartesian3D,
+};
+
+std::string join(const std::vector<std::string>& items, std::string_view sep = ", ") {
+  std::string s;
+  for (const auto& item : items) {
+    if (!s.empty()) s += sep;
+    s += item;
+  }
+  return s;
+}
+
+std::string perAxis(GeometryType g) { return "one per axis " + join(axisNames(g)); }
+
+GeometrySpec readGeometry(const TableReader& root) {
+  const TableReader g = root.requireTable("geometry");
+  g.allowOnly({"type", "min", "max"});
+  std::vector<std::string> names;
+  for (GeometryType t : kGeometries) names.push_back(geometryName(t));
+  const std::string typeName = g.choice("type", names);
+
+  GeometrySpec spec;
+  for (GeometryType t : kGeometries) {
+    if (geometryName(t) == typeName) spec.type = t;
+  }
+  const auto dim = static_cast<std::size_t>(dimension(spec.type));
+  const auto axes = axisNames(spec.type);
+  spec.min = g.requireNumbers("min", dim, perAxis(spec.type));
+  spec.max = g.requireNumbers("max", dim, perAxis(spec.type));
+  for (std::size_t k = 0; k < dim; ++k) {
+    if (spec.max[k] <= spec.min[k]) {
+      g.failElement("max", k,
+                    fmt::format("must be greater than geometry.min[{}] = {} (axis {}), got {}", k,
+                                formatNumber(spec.min[k]), axes[k], formatNumber(spec.max[k])));
+    }
+  }
+  if (radialIndex(spec.type) > 0 && spec.min[0] < 0.0) {
+    g.failElement("min", 0,
+                  fmt::format("the radial coordinate r must be at least 0 in {} geometry, got {}",
+                              typeName, formatNumber(spec.min[0])));
+  }
+  return spec;
+}
+
+TimeSpec readTime(const TableReader& root) {
+  const TableReader t = root.requireTable("time");
+  t.allowOnly({"start", "end", "cfl", "accel_factor", "dt_max", "max_steps", "dt_collapse"});
+  TimeSpec spec;
+  spec.start = t.number("start", spec.start);
+  spec.end = t.requireNumber("end");
+  if (spec.end <= spec.start) {
+    t.fail("end", fmt::format("must be greater than time.start = {}, got {}",
+                              formatNumber(spec.start), formatNumber(spec.end)));
+  }
+  spec.cfl = t.number("cfl", spec.cfl, Range::between(0.0, false, 1.0, true));
+  spec.accelFactor = t.number("accel_factor", spec.accelFactor, Range::above(0.0));
+  spec.dtMax = t.number("dt_max", spec.dtMax, Range::atLeast(0.0));
+  spec.maxSteps = t.integer("max_steps", spec.maxSteps, Range::atLeast(0.0));
+  spec.dtCollapse = t.number("dt_collapse", spec.dtCollapse, Range::between(0.0, false, 1.0, false));
+  return spec;
+}
+
+OutputSpec readOutput(const TableReader& root, const TimeSpec& time) {
+  OutputSpec spec;
+  const auto o = root.optionalTable("output");
+  if (!o) return spec;
+  o->allowOnly({"times", "interval", "initial", "final", "progress_seconds"});
+  spec.times = o->numbers("times", {});
+  for (std::size_t i = 0; i < spec.times.size(); ++i) {
+    const double ti = spec.times[i];
+    if (ti < time.start || ti > time.end) {
+      o->failElement("times", i,
+                     fmt::format("must lie within [time.start, time.end] = [{}, {}], got {}",
+                                 formatNumber(time.start), formatNumber(time.end), formatNumber(ti)));
+    }
+    if (i > 0 && ti <= spec.times[i - 1]) {
+      o->failElement("times", i,
+                     fmt::format("must be greater than output.times[{}] = {} (times must be "
+                                 "strictly ascending), got {}",
+                                 i - 1, formatNumber(spec.times[i - 1]), formatNumber(ti)));
+    }
+  }
+  spec.interval = o->number("interval", spec.interval, Range::atLeast(0.0));
+  spec.initial = o->boolean("initial", spec.initial);
+  spec.final = o->boolean("final", spec.final);
+  spec.progressSeconds = o->number("progress_seconds", spec.progressSeconds, Range::above(0.0));
+  return spec;
+}
+
+ParticlesSpec readParticles(const TableReader& root, const GeometrySpec& geometry) {
+  const TableReader p = root.requireTable("particles");
+  p.allowOnly({"dx", "h_factor"});
+  ParticlesSpec spec;
+  spec.dx = p.requireNumber("dx", Range::above(0.0));
+  const auto axes = axisNames(geometry.type);
+  std::size_t narrowest = 0;
+  for (std::size_t k = 1; k < geometry.min.size(); ++k) {
+    if (geometry.max[k] - geometry.min[k] < geometry.max[narrowest] - geometry.min[narrowest]) {
+      narrowest = k;
+    }
+  }
+  const double extent = geometry.max[narrowest] - geometry.min[narrowest];
+  if (spec.dx > extent) {
+    p.fail("dx", fmt::format("must not exceed the smallest domain extent, {} along {} "
+                             "(geometry.max - geometry.min), got {}",
+                             formatNumber(extent), axes[narrowest], formatNumber(spec.dx)));
+  }
+  spec.hFactor = p.number("h_factor", spec.hFactor, Range::between(1.0, true, 4.0, true));
+  return spec;
+}
+
+SolverSpec readSolver(const TableReader& root) {
+  SolverSpec spec;
+  const auto s = root.optionalTable("solver");
+  if (!s) return spec;
+  s->allowOnly({"formulation", "mls_condition_limit"});
+  const std::string formulation = s->choice("formulation", {"mls", "conservative"}, "mls");
+  spec.formulation = formulation == "mls" ? Formulation::Mls : Formulation::Conservative;
+  spec.mlsConditionLimit =
+      s->number("mls_condition_limit", spec.mlsConditionLimit, Range::above(1.0));
+  return spec;
+}
+
+ViscositySpec readViscosity(const TableReader& material) {
+  ViscositySpec spec;
+  const auto v = material.optionalTable("viscosity");
+  if (!v) return spec;
+  v->allowOnly({"alpha", "beta", "eta"});
+  spec.alpha = v->number("alpha", spec.alpha, Range::atLeast(0.0));
+  spec.beta = v->number("beta", spec.beta, Range::atLeast(0.0));
+  spec.eta = v->number("eta", spec.eta, Range::above(0.0));
+  return spec;
+}
+
+std::vector<MaterialSpec> readMaterials(const TableReader& root, const ReadContext& ctx) {
+  const TableReader mats = root.requireTable("materials");
+  if (mats.table().empty()) {
+    ctx.fail(mats.line(), mats.path(), "at least one material is required ([materials.NAME])");
+  }
+  std::vector<MaterialSpec> materials;
+  for (const auto& [key, node] : mats.table()) {
+    const std::string name(key.str());
+    if (!node.is_table()) {
+      mats.fail(name, "expected a table [materials." + name + "] holding eos and its parameters, got " +
+                          describeNode(node));
+    }
+    const TableReader m(*node.as_table(), mats.keyPath(name), ctx);
+    std::vector<std::string> allowed = {"eos", "viscosity"};
+    if (!m.has("eos")) {
+      // Catch a misspelt "eos" before reporting it missing.
+      for (const auto& r : eosReaders()) allowed.insert(allowed.end(), r.keys.begin(), r.keys.end());
+      m.allowOnly(allowed);
+    }
+    const std::string eos = m.requireString("eos");
+    const EosReader* reader = findEosReader(eos);
+    if (!reader) {
+      m.fail("eos", "unknown equation of state '" + eos + "' (known: " + join(eosNames()) + ")",
+             suggestion(eos, eosNames()));
+    }
+    allowed.resize(2);
+    allowed.insert(allowed.end(), reader->keys.begin(), reader->keys.end());
+    m.allowOnly(allowed, "for eos = \"" + eos + "\"");
+    materials.push_back({name, reader->read(m), readViscosity(m)});
+  }
+  return materials;
+}
+
+RegionSpec readRegion(const TableReader& r, const GeometrySpec& geometry,
+                      const std::vector<MaterialSpec>& materials) {
+  r.allowOnly({"material", "min", "max", "density", "velocity", "pressure", "energy",
+               "edge_smoothing"});
+  RegionSpec spec;
+  spec.material = r.requireString("material");
+  const MaterialSpec* material = nullptr;
+  std::vector<std::string> names;
+  for (const auto& m : materials) {
+    names.push_back(m.name);
+    if (m.name == spec.material) material = &m;
+  }
+  if (!material) {
+    r.fail("material", "unknown material '" + spec.material + "' (defined: " + join(names) + ")",
+           suggestion(spec.material, names));
+  }
+
+  const auto dim = geometry.min.size();
+  const auto axes = axisNames(geometry.type);
+  spec.boxMin = r.requireNumbers("min", dim, perAxis(geometry.type));
+  spec.boxMax = r.requireNumbers("max", dim, perAxis(geometry.type));
+  for (std::size_t k = 0; k < dim; ++k) {
+    if (spec.boxMax[k] <= spec.boxMin[k]) {
+      r.failElement("max", k,
+                    fmt::format("must be greater than {}.min[{}] = {} (axis {}), got {}", r.path(), k,
+                                formatNumber(spec.boxMin[k]), axes[k], formatNumber(spec.boxMax[k])));
+    }
+    if (spec.boxMax[k] <= geometry.min[k] || spec.boxMin[k] >= geometry.max[k]) {
+      r.context().fail(
+          r.line(), r.path(),
+          fmt::format("the box does not overlap the domain along {}: region [{}, {}], domain [{}, {}]",
+                      axes[k], formatNumber(spec.boxMin[k]), formatNumber(spec.boxMax[k]),
+                      formatNumber(geometry.min[k]), formatNumber(geometry.max[k])));
+    }
+  }
+
+  spec.density = r.requireNumber("density", Range::above(0.0));
+  spec.velocity = r.numbers("velocity", std::vector<double>(dim, 0.0), dim, perAxis(geometry.type));
+  spec.pressure = r.optionalNumber("pressure");
+  spec.energy = r.optionalNumber("energy");
+  if (spec.pressure && spec.energy) {
+    r.fail("energy", fmt::format("give exactly one of pressure and energy, got both (pressure on "
+                                 "line {})",
+                                 lineOf(r.find("pressure"))));
+  }
+  if (!spec.pressure && !spec.energy) {
+    r.fail("pressure", "missing: exactly one of pressure [Pa] and energy [J/kg] is required in [[regions]]");
+  }
+  const std::string eos(eosName(material->eos));
+  const EosReader* reader = findEosReader(eos);
+  if (spec.pressure && reader && *spec.pressure < reader->minPressure) {
+    r.fail("pressure", fmt::format("must be at least {} for material '{}' (eos {}), got {}",
+                                   formatNumber(reader->minPressure), material->name, eos,
+                                   formatNumber(*spec.pressure)));
+  }
+  if (spec.energy && reader && *spec.energy < reader->minEnergy) {
+    r.fail("energy", fmt::format("must be at least {} for material '{}' (eos {}), got {}",
+                                 formatNumber(reader->minEnergy), material->name, eos,
+                                 formatNumber(*spec.energy)));
+  }
+  spec.edgeSmoothing = r.number("edge_smoothing", spec.edgeSmoothing, Range::atLeast(0.0));
+  return spec;
+}
+
+std::vector<RegionSpec> readRegions(const TableReader& root, const GeometrySpec& geometry,
+                                    const std::vector<MaterialSpec>& materials,
+                                    const ReadContext& ctx) {
+  const toml::node* node = root.find("regions");
+  if (!node) root.fail("regions", "missing: at least one [[regions]] table is required");
+  const toml::array* arr = node->as_array();
+  if (!arr) root.fail("regions", "expected an array of tables ([[regions]]), got " + describeNode(*node));
+  if (arr->empty()) root.fail("regions", "at least one [[regions]] table is required, got none");
+  std::vector<RegionSpec> regions;
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    const toml::node& element = *arr->get(i);
+    if (!element.is_table()) {
+      root.failElement("regions", i, "expected a table ([[regions]]), got " + describeNode(element));
+    }
+    regions.push_back(readRegion(TableReader(*element.as_table(), elementPath("regions", i), ctx),
+                                 geometry, materials));
+  }
+  return regions;
+}
+
+void readBoundaries(const TableReader& root, CaseSpec& c) {
+  const auto b = root.optionalTable("boundaries");
+  if (!b) return;
+  const auto axes = axisNames(c.geometry.type);
+  std::vector<std::string> keys;
+  for (const auto& a : axes) {
+    keys.push_back(a + "min");
+    keys.push_back(a + "max");
+  }
+  b->allowOnly(keys, "for " + geometryName(c.geometry.type) + " geometry (axes: " + join(axes) + ")");
+  for (std::size_t k = 0; k < axes.size(); ++k) {
+    for (std::size_t side = 0; side < 2; ++side) {
+      const std::string kind = b->choice(keys[2 * k + side], {"wall", "open"}, "open");
+      c.boundaries[k][side].kind = kind == "wall" ? BoundaryKind::Wall : BoundaryKind::Open;
+    }
+  }
+}
+
+CaseSpec readCase(const std::string& text, const std::string& source, const std::string& defaultName,
+                  const std::vector<std::string>& overrides) {
+  toml::table table;
+  try {
+    table = toml::parse(std::string_view(text), std::string_view(source));
+  } catch (const toml::parse_error& e) {
+    throw CaseError(source, static_cast<int>(e.source().begin.line), "",
+                    "TOML syntax error: " + std::string(e.description()));
+  }
+  ReadContext ctx(source);
+  applyOverrides(table, overrides, ctx);
+
+  const TableReader root(table, "", ctx);
+  root.allowOnly({"name", "geometry", "time", "output", "particles", "solver", "materials",
+                  "regions", "boundaries"});
+  CaseSpec c;
+  c.source = source;
+  c.name = root.string("name", defaultName);
+  if (c.name.empty()) root.fail("name", "must not be empty");
+  c.geometry = readGeometry(root);
+  c.time = readTime(root);
+  c.output = readOutput(root, c.time);
+  c.particles = readParticles(root, c.geometry);
+  c.solver = readSolver(root);
+  c.materials = readMaterials(root, ctx);
+  c.regions = readRegions(root, c.geometry, c.materials, ctx);
+  readBoundaries(root, c);
+  return c;
+}
+
+}  // namespace
+
+CaseSpec readCaseFile(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CaseError(path, 0, "", "cannot open the case file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw CaseError(path, 0, "", "cannot read the case file");
+  return readCase(text.str(), path, std::filesystem::path(path).stem().string(), overrides);
+}
+
+CaseSpec readCaseText(const std::string& text, const std::string& sourceName,
+                      const std::vector<std::string>& overrides) {
+  return readCase(text, sourceName, "case", overrides);
+}
+
+}  // namespace undex

@@ -1,0 +1,174 @@
+// CaseSpec → TOML text of the fully resolved case (every key, defaults included).
+#include <charconv>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+#include "io/case.hpp"
+#include "io/eos_reader.hpp"
+#include "io/toml_table_reader.hpp"
+
+namespace undex {
+
+namespace {
+
+toml::array toArray(const std::vector<double>& values) {
+  toml::array a;
+  for (double v : values) a.push_back(v);
+  return a;
+}
+
+/// toml++ prints doubles with 17 significant digits (0.10000000000000001); rewrite each
+/// floating-point literal on the value side of a `key = value` line in its shortest
+/// round-trip form (0.1). Strings are skipped, so names are never touched.
+std::string shortenFloats(const std::string& text) {
+  std::istringstream in(text);
+  std::string out;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::string result;
+    bool valueSide = false;
+    char quote = 0;
+    for (std::size_t i = 0; i < line.size();) {
+      const char c = line[i];
+      if (quote) {
+        result += c;
+        if (c == '\\' && quote == '"' && i + 1 < line.size()) {
+          result += line[++i];
+        } else if (c == quote) {
+          quote = 0;
+        }
+        ++i;
+        continue;
+      }
+      if (c == '"' || c == '\'') {
+        quote = c;
+        result += c;
+        ++i;
+        continue;
+      }
+      if (c == '=') valueSide = true;
+      const bool startsNumber = (c >= '0' && c <= '9') || c == '-' || c == '+';
+      const bool afterDelimiter =
+          result.empty() || result.back() == ' ' || result.back() == '[' || result.back() == ',';
+      if (valueSide && startsNumber && afterDelimiter) {
+        std::size_t j = i;
+        while (j < line.size() && line[j] != ',' && line[j] != ' ' && line[j] != ']') ++j;
+        const std::string token = line.substr(i, j - i);
+        double v = 0.0;
+        const char* first = token.data() + (token[0] == '+' ? 1 : 0);
+        const auto res = std::from_chars(first, token.data() + token.size(), v);
+        const bool isFloat = token.find_first_of(".eE") != std::string::npos;
+        if (isFloat && res.ec == std::errc{} && res.ptr == token.data() + token.size()) {
+          std::string shortest = formatNumber(v);
+          if (shortest.find_first_of(".eEn") == std::string::npos) shortest += ".0";
+          result += shortest;
+        } else {
+          result += token;
+        }
+        i = j;
+        continue;
+      }
+      result += c;
+      ++i;
+    }
+    out += result + "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string resolvedCaseToml(const CaseSpec& c) {
+  toml::table root;
+  root.insert("name", c.name);
+
+  toml::table geometry;
+  geometry.insert("type", geometryName(c.geometry.type));
+  geometry.insert("min", toArray(c.geometry.min));
+  geometry.insert("max", toArray(c.geometry.max));
+  root.insert("geometry", std::move(geometry));
+
+  toml::table time;
+  time.insert("start", c.time.start);
+  time.insert("end", c.time.end);
+  time.insert("cfl", c.time.cfl);
+  time.insert("accel_factor", c.time.accelFactor);
+  time.insert("dt_max", c.time.dtMax);
+  time.insert("max_steps", static_cast<int64_t>(c.time.maxSteps));
+  time.insert("dt_collapse", c.time.dtCollapse);
+  root.insert("time", std::move(time));
+
+  toml::table output;
+  output.insert("times", toArray(c.output.times));
+  output.insert("interval", c.output.interval);
+  output.insert("initial", c.output.initial);
+  output.insert("final", c.output.final);
+  output.insert("progress_seconds", c.output.progressSeconds);
+  root.insert("output", std::move(output));
+
+  toml::table particles;
+  particles.insert("dx", c.particles.dx);
+  particles.insert("h_factor", c.particles.hFactor);
+  root.insert("particles", std::move(particles));
+
+  toml::table solver;
+  solver.insert("formulation",
+                c.solver.formulation == Formulation::Mls ? "mls" : "conservative");
+  solver.insert("mls_condition_limit", c.solver.mlsConditionLimit);
+  root.insert("solver", std::move(solver));
+
+  toml::table materials;
+  for (const auto& m : c.materials) {
+    toml::table material;
+    const std::string_view eos = eosName(m.eos);
+    material.insert("eos", eos);
+    if (const EosReader* reader = findEosReader(eos)) reader->write(m.eos, material);
+    toml::table viscosity;
+    viscosity.insert("alpha", m.viscosity.alpha);
+    viscosity.insert("beta", m.viscosity.beta);
+    viscosity.insert("eta", m.viscosity.eta);
+    material.insert("viscosity", std::move(viscosity));
+    materials.insert(m.name, std::move(material));
+  }
+  root.insert("materials", std::move(materials));
+
+  toml::array regions;
+  for (const auto& r : c.regions) {
+    toml::table region;
+    region.insert("material", r.material);
+    region.insert("min", toArray(r.boxMin));
+    region.insert("max", toArray(r.boxMax));
+    region.insert("density", r.density);
+    region.insert("velocity", toArray(r.velocity));
+    if (r.pressure) region.insert("pressure", *r.pressure);
+    if (r.energy) region.insert("energy", *r.energy);
+    region.insert("edge_smoothing", r.edgeSmoothing);
+    regions.push_back(std::move(region));
+  }
+  root.insert("regions", std::move(regions));
+
+  toml::table boundaries;
+  const auto axes = axisNames(c.geometry.type);
+  for (std::size_t k = 0; k < axes.size(); ++k) {
+    for (std::size_t side = 0; side < 2; ++side) {
+      const bool wall = c.boundaries[k][side].kind == BoundaryKind::Wall;
+      boundaries.insert(axes[k] + (side == 0 ? "min" : "max"), wall ? "wall" : "open");
+    }
+  }
+  root.insert("boundaries", std::move(boundaries));
+
+  std::string header = "# Resolved case '" + c.name + "'";
+  if (!c.source.empty()) header += " (from " + c.source + ")";
+  header += ": every key, defaults filled in.";
+  for (char& ch : header) {
+    if (ch == '\n' || ch == '\r') ch = ' ';
+  }
+  std::ostringstream text;
+  text << toml::toml_formatter{root, toml::toml_formatter::default_flags &
+                                           ~toml::format_flags::indent_sub_tables}
+       << "\n";
+  return header + "\n" + shortenFloats(text.str());
+}
+
+}  // namespace undex

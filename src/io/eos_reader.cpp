@@ -1,0 +1,66 @@
+#include "io/eos_reader.hpp"
+
+#include <optional>
+
+namespace undex {
+
+namespace {
+
+/// One scalar parameter of model M: its key, the member it fills, its allowed range
+/// and, when optional, its default.
+template <class M>
+struct Param {
+  std::string_view key;
+  double M::*member;
+  Range range;
+  std::optional<double> fallback = std::nullopt;
+};
+
+/// An EosReader for a model whose parameters are all scalar doubles.
+template <class M>
+EosReader fromParams(std::vector<Param<M>> params, double minPressure, double minEnergy) {
+  EosReader r;
+  r.name = M::kName;
+  for (const auto& p : params) r.keys.emplace_back(p.key);
+  r.read = [params](const TableReader& t) {
+    M model{};
+    for (const auto& p : params) {
+      model.*p.member = p.fallback ? t.number(p.key, *p.fallback, p.range)
+                                   : t.requireNumber(p.key, p.range);
+    }
+    return Eos{model};
+  };
+  r.write = [params](const Eos& eos, toml::table& out) {
+    const M& model = std::get<M>(eos);
+    for (const auto& p : params) out.insert_or_assign(p.key, model.*p.member);
+  };
+  r.minPressure = minPressure;
+  r.minEnergy = minEnergy;
+  return r;
+}
+
+}  // namespace
+
+const std::vector<EosReader>& eosReaders() {
+  // Immutable after first use; built once so the std::function entries are shared.
+  static const std::vector<EosReader> readers = {
+      // p = (γ − 1) ρ e: a state needs p ≥ 0 and e ≥ 0.
+      fromParams<IdealGas>({{"gamma", &IdealGas::gamma, Range::above(1.0)}}, 0.0, 0.0),
+  };
+  return readers;
+}
+
+const EosReader* findEosReader(std::string_view name) {
+  for (const auto& r : eosReaders()) {
+    if (r.name == name) return &r;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> eosNames() {
+  std::vector<std::string> names;
+  for (const auto& r : eosReaders()) names.emplace_back(r.name);
+  return names;
+}
+
+}  // namespace undex

@@ -1,0 +1,70 @@
+// Snapshots as CSV, one file per output time, listed in snapshots/index.csv.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "core/particles.hpp"
+#include "io/atomic_file.hpp"
+
+namespace undex {
+
+/// Writes DIR/snapshots/NNNN.csv with columns <axes>, v<axes>, rho, p, e, h, mat (real
+/// particles in their initial order) and keeps DIR/snapshots/index.csv (index,time,file)
+/// up to date after every snapshot.
+class SnapshotWriter {
+ public:
+  SnapshotWriter(std::filesystem::path dir, std::vector<std::string> axes)
+      : dir_(std::move(dir) / "snapshots"), axes_(std::move(axes)) {
+    std::filesystem::create_directories(dir_);
+  }
+
+  template <int D>
+  void write(const Particles<D>& P, double time) {
+    const std::string name = fmt::format("{:04d}.csv", entries_.size());
+    {
+      AtomicFile f(dir_ / name);
+      auto& out = f.stream();
+      std::string header;
+      for (const auto& a : axes_) header += a + ",";
+      for (const auto& a : axes_) header += "v" + a + ",";
+      header += "rho,p,e,h,mat\n";
+      out << header;
+      // Real particles in their initial order, whatever the current sort.
+      std::vector<std::size_t> byId(P.nReal);
+      for (std::size_t i = 0; i < P.nReal; ++i) byId[static_cast<std::size_t>(P.id[i])] = i;
+      fmt::memory_buffer buf;
+      for (const std::size_t i : byId) {
+        buf.clear();
+        for (int k = 0; k < D; ++k) fmt::format_to(std::back_inserter(buf), "{:.10g},", P.x[k][i]);
+        for (int k = 0; k < D; ++k) fmt::format_to(std::back_inserter(buf), "{:.10g},", P.v[k][i]);
+        fmt::format_to(std::back_inserter(buf), "{:.10g},{:.10g},{:.10g},{:.10g},{}\n", P.rho[i], P.p[i],
+                       P.e[i], P.h[i], P.mat[i]);
+        out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
+      }
+      f.commit();
+    }
+    entries_.push_back({time, name});
+    AtomicFile idx(dir_ / "index.csv");
+    idx.stream() << "index,time,file\n";
+    for (std::size_t k = 0; k < entries_.size(); ++k)
+      idx.stream() << fmt::format("{},{:.12g},{}\n", k, entries_[k].time, entries_[k].file);
+    idx.commit();
+  }
+
+  std::size_t count() const { return entries_.size(); }
+
+ private:
+  struct Entry {
+    double time;
+    std::string file;
+  };
+  std::filesystem::path dir_;
+  std::vector<std::string> axes_;
+  std::vector<Entry> entries_;
+};
+
+}  // namespace undex

@@ -1,0 +1,23 @@
+// What the right-hand side needs to know besides the particles, resolved once at set-up.
+#pragma once
+
+#include <cstddef>
+
+#include "physics/viscosity.hpp"
+
+namespace undex {
+
+struct RhsOptions {
+  int alpha = 0;              ///< radial index α: 0 planar, 1 cylindrical/axisymmetric, 2 spherical
+  double conditionLimit = 1e8;  ///< MLS fallback threshold on the condition estimate
+  /// Below r = axisEpsilon·h the hoop term uses the limit v_r/r → ∂v_r/∂r (DESIGN §2).
+  double axisEpsilon = 0.01;
+  ViscosityTable viscosity;
+};
+
+struct RhsStats {
+  std::size_t pairs = 0;      ///< neighbour pairs evaluated (within the support)
+  std::size_t fallbacks = 0;  ///< particles whose MLS matrix fell back to the kernel gradient
+};
+
+}  // namespace undex

@@ -1,0 +1,26 @@
+// Monaghan-type artificial viscosity (paper Eq. 7).
+#pragma once
+
+#include <cmath>
+#include <vector>
+
+namespace undex {
+
+/// Per-material coefficients, indexed by material; a pair uses the means (DESIGN §2).
+struct ViscosityTable {
+  std::vector<double> alpha, beta, eta;
+};
+
+/// μ_ij = h̄ v_ij·x_ij / (|x_ij|² + η h̄²) for approaching pairs (v_ij·x_ij < 0), else 0.
+/// v_ij·x_ij may be formed as (v_j − v_i)·(x_j − x_i): the sign is the same.
+inline double viscosityMu(double vDotX, double r2, double hBar, double eta) {
+  return vDotX < 0.0 ? hBar * vDotX / (r2 + eta * hBar * hBar) : 0.0;
+}
+
+/// Π_ij = ρ̄ μ (α c̄ + β |μ|), a (negative) pressure-like term: it enters the paper's Eq. 6
+/// as −(p_i + p_j) + Π_ij.
+inline double viscosityPi(double mu, double rhoBar, double cBar, double alpha, double beta) {
+  return rhoBar * mu * (alpha * cBar + beta * std::fabs(mu));
+}
+
+}  // namespace undex

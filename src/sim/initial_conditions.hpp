@@ -1,0 +1,113 @@
+// Fill the domain with particles on a lattice, from the case's regions.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+#include "core/particles.hpp"
+#include "eos/eos.hpp"
+#include "io/case.hpp"
+
+namespace undex {
+
+/// Lattice spacing actually used per axis: the domain extent divided by the nearest
+/// whole number of nominal spacings, so that particles sit dx/2 from every face.
+struct Lattice {
+  std::vector<long> count;
+  std::vector<double> spacing;
+};
+Lattice makeLattice(const CaseSpec& c);
+
+/// Volume a particle at radial coordinate r represents: the product of the spacings,
+/// times 2πr for α = 1 (a ring) or the exact shell volume for α = 2.
+double latticeVolume(const std::vector<double>& spacing, int alpha, double r);
+
+/// Smooth indicator of a region at point x (DESIGN §2: a tanh edge of the given width
+/// removes the MLS instability at a sharp initial jump). Faces on the domain boundary are sharp.
+double regionWeight(const RegionSpec& r, const GeometrySpec& g, const double* x, int dim, double width);
+bool regionContains(const RegionSpec& r, const double* x, int dim);
+
+/// Particles of the case: state from the regions (later regions overwrite earlier ones,
+/// blended over their smoothed edges), mass = ρ × lattice volume, h = h_factor · dx,
+/// e from the EOS where a pressure is given.
+template <int D>
+Particles<D> makeParticles(const CaseSpec& c, const std::vector<Eos>& eos) {
+  const Lattice lat = makeLattice(c);
+  const int alpha = radialIndex(c.geometry.type);
+  std::size_t total = 1;
+  for (int k = 0; k < D; ++k) total *= static_cast<std::size_t>(lat.count[k]);
+
+  struct State {
+    double rho, p;
+    std::array<double, D> v;
+  };
+  std::vector<State> regionState;
+  std::vector<int> regionMat;
+  for (const auto& r : c.regions) {
+    int m = 0;
+    for (std::size_t k = 0; k < c.materials.size(); ++k)
+      if (c.materials[k].name == r.material) m = static_cast<int>(k);
+    State s{};
+    s.rho = r.density;
+    s.p = r.pressure ? *r.pressure : pressure(eos[m], r.density, *r.energy);
+    for (int k = 0; k < D; ++k) s.v[k] = r.velocity.empty() ? 0.0 : r.velocity[k];
+    regionState.push_back(s);
+    regionMat.push_back(m);
+  }
+
+  Particles<D> P;
+  P.resizeState(0);
+  std::array<long, D> idx{};
+  for (std::size_t lin = 0; lin < total; ++lin) {
+    std::size_t rem = lin;
+    double x[D];
+    for (int k = 0; k < D; ++k) {
+      idx[k] = static_cast<long>(rem % static_cast<std::size_t>(lat.count[k]));
+      rem /= static_cast<std::size_t>(lat.count[k]);
+      x[k] = c.geometry.min[k] + (static_cast<double>(idx[k]) + 0.5) * lat.spacing[k];
+    }
+    int mat = -1;
+    for (std::size_t r = 0; r < c.regions.size(); ++r)
+      if (regionContains(c.regions[r], x, D)) mat = regionMat[r];
+    if (mat < 0) continue;
+    bool have = false;
+    State s{};
+    for (std::size_t r = 0; r < c.regions.size(); ++r) {
+      const double w = regionWeight(c.regions[r], c.geometry, x, D, c.regions[r].edgeSmoothing * c.particles.dx);
+      if (w <= 0.0) continue;
+      const State& t = regionState[r];
+      if (!have) {
+        s = t;
+        have = true;
+        continue;
+      }
+      s.rho = (1.0 - w) * s.rho + w * t.rho;
+      s.p = (1.0 - w) * s.p + w * t.p;
+      for (int k = 0; k < D; ++k) s.v[k] = (1.0 - w) * s.v[k] + w * t.v[k];
+    }
+    const std::size_t i = P.size();
+    P.resizeState(i + 1);
+    for (int k = 0; k < D; ++k) {
+      P.x[k][i] = x[k];
+      P.v[k][i] = s.v[k];
+    }
+    P.rho[i] = s.rho;
+    P.e[i] = energyFromPressure(eos[mat], s.rho, s.p);
+    P.m[i] = s.rho * latticeVolume(lat.spacing, alpha, x[0]);
+    P.h[i] = c.particles.hFactor * c.particles.dx;
+    P.mat[i] = mat;
+    P.id[i] = static_cast<std::int64_t>(i);
+  }
+  P.nReal = P.size();
+  if (P.nReal == 0)
+    throw CaseError(c.source, 0, "regions", "no particle lies inside any region",
+                    "check the regions' min/max against geometry.min/max");
+  P.resizeDerivatives();
+  return P;
+}
+
+}  // namespace undex

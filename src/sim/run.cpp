@@ -1,0 +1,210 @@
+#include "sim/run.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <map>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <omp.h>
+
+#include "core/version.hpp"
+#include "io/atomic_file.hpp"
+#include "io/progress.hpp"
+#include "io/snapshot_writer.hpp"
+#include "sim/simulation.hpp"
+
+namespace undex {
+
+std::vector<double> snapshotTimes(const CaseSpec& c) {
+  std::vector<double> t = c.output.times;
+  const double span = c.time.end - c.time.start;
+  if (c.output.interval > 0.0) {
+    const long n = static_cast<long>(std::floor(span / c.output.interval + 1e-9));
+    for (long k = 1; k <= n; ++k) t.push_back(c.time.start + static_cast<double>(k) * c.output.interval);
+  }
+  if (c.output.initial) t.push_back(c.time.start);
+  if (c.output.final) t.push_back(c.time.end);
+  std::sort(t.begin(), t.end());
+  std::vector<double> u;
+  for (const double x : t)
+    if (u.empty() || x - u.back() > 1e-12 * std::max(1.0, std::fabs(span))) u.push_back(x);
+    else u.back() = std::max(u.back(), x);
+  return u;
+}
+
+namespace {
+
+template <int D>
+nlohmann::json sumsJson(const ConservationSums<D>& s) {
+  nlohmann::json j;
+  j["mass"] = s.mass;
+  j["momentum"] = std::vector<double>(s.momentum.begin(), s.momentum.end());
+  j["kinetic_energy"] = s.kinetic;
+  j["internal_energy"] = s.internal;
+  j["total_energy"] = s.energy();
+  return j;
+}
+
+/// Bytes per real particle that the solver keeps (state, derivatives, integrator,
+/// neighbour structure), for the estimate in `undex info`.
+template <int D>
+constexpr double bytesPerParticle() {
+  const double state = 8.0 * (2 * D + 6) + 4 + 8;  // x, v, m, ρ, e, h, p, c; mat; id
+  const double derivs = 8.0 * (D + 4) + 1;         // a, ρ̇, ė, ḣ, max|μ|; fallback flag
+  const double half = 8.0 * (D + 3);               // leap-frog half-step values
+  const double cells = 4.0 * 4;                    // cell of, order, cursor, starts
+  return state + derivs + half + cells;
+}
+
+template <int D>
+std::string infoTyped(const CaseSpec& c) {
+  Simulation<D> sim(c);
+  const auto& P = sim.particles();
+  std::map<int, std::size_t> perMat;
+  for (std::size_t i = 0; i < P.nReal; ++i) ++perMat[P.mat[i]];
+  std::string s;
+  s += fmt::format("case        {} ({})\n", c.name, c.source);
+  s += fmt::format("geometry    {}, dimension {}, alpha {}\n", geometryName(c.geometry.type), D,
+                   radialIndex(c.geometry.type));
+  s += fmt::format("particles   {} real, {} mirror at t = {:g} s\n", P.nReal, P.size() - P.nReal, c.time.start);
+  for (const auto& [m, n] : perMat)
+    s += fmt::format("  {:<12} {:>10} ({})\n", c.materials[m].name, n, eosName(c.materials[m].eos));
+  const double mem = bytesPerParticle<D>() * static_cast<double>(P.size());
+  s += fmt::format("memory      ~{:.1f} MiB ({:.0f} bytes per particle, solver arrays)\n", mem / (1024.0 * 1024.0),
+                   bytesPerParticle<D>());
+  s += fmt::format("first dt    {:.4e} s  (~{:.0f} steps to t = {:g} s at that step)\n", sim.firstTimeStep(),
+                   (c.time.end - c.time.start) / sim.firstTimeStep(), c.time.end);
+  s += fmt::format("formulation {}\n", c.solver.formulation == Formulation::Mls ? "mls" : "conservative");
+  s += "\n# resolved case\n";
+  s += resolvedCaseToml(c);
+  return s;
+}
+
+template <int D>
+RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
+  namespace fs = std::filesystem;
+  using Clock = std::chrono::steady_clock;
+  const auto wallStart = Clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - wallStart).count(); };
+
+  Simulation<D> sim(c);  // may throw CaseError: nothing written yet
+  fs::create_directories(o.outDir);
+  {
+    AtomicFile f(o.outDir / "case.toml");
+    f.stream() << resolvedCaseToml(c);
+    f.commit();
+  }
+  std::ofstream log(o.outDir / "undex.log");
+  const int threads = omp_get_max_threads();
+  log << fmt::format("undex {} — case {} ({})\n", kVersion, c.name, c.source);
+  log << fmt::format("geometry {}, {} particles, {} threads, formulation {}\n", geometryName(c.geometry.type),
+                     sim.particles().nReal, threads, c.solver.formulation == Formulation::Mls ? "mls" : "conservative");
+  log << fmt::format("first dt {:.4e} s\n", sim.firstTimeStep());
+
+  const auto start = sim.conservation();
+  SnapshotWriter snaps(o.outDir, axisNames(c.geometry.type));
+  const std::vector<double> outTimes = snapshotTimes(c);
+  std::size_t next = 0;
+  if (!outTimes.empty() && outTimes[0] <= c.time.start) {
+    snaps.write(sim.particles(), sim.time());
+    log << fmt::format("snapshot {} at t = {:.6e} s\n", snaps.count() - 1, sim.time());
+    ++next;
+  }
+
+  Progress progress(o.quiet, isatty(STDERR_FILENO) != 0, c.output.progressSeconds);
+  RunOutcome out{0, "completed", ""};
+  const double span = c.time.end - c.time.start;
+  try {
+    while (sim.time() < c.time.end) {
+      if (c.time.maxSteps > 0 && sim.counters().steps >= c.time.maxSteps) {
+        out.status = "stopped at time.max_steps";
+        break;
+      }
+      const double target = next < outTimes.size() ? std::min(outTimes[next], c.time.end) : c.time.end;
+      const double dt = sim.step(target);
+      if (next < outTimes.size() && sim.time() >= outTimes[next]) {
+        snaps.write(sim.particles(), sim.time());
+        log << fmt::format("snapshot {} at t = {:.6e} s, step {}\n", snaps.count() - 1, sim.time(),
+                           sim.counters().steps);
+        ++next;
+      }
+      progress.update(sim.counters().steps, sim.time(), dt, (sim.time() - c.time.start) / span, elapsed(),
+                      sim.particles().nReal);
+    }
+  } catch (const InstabilityError& e) {
+    out = RunOutcome{3, "unstable", e.what()};
+    snaps.write(sim.particles(), sim.time());  // the state that went bad, for a post-mortem
+    log << "UNSTABLE: " << e.what() << "\n";
+  }
+  progress.finish();
+  const double wall = elapsed();
+  const auto end = sim.conservation();
+  const auto& cnt = sim.counters();
+
+  nlohmann::json j;
+  j["undex_version"] = kVersion;
+  j["case"] = c.name;
+  j["case_file"] = c.source;
+  j["geometry"] = geometryName(c.geometry.type);
+  j["dimension"] = D;
+  j["formulation"] = c.solver.formulation == Formulation::Mls ? "mls" : "conservative";
+  j["particles"] = sim.particles().nReal;
+  j["threads"] = threads;
+  j["steps"] = cnt.steps;
+  j["start_time"] = c.time.start;
+  j["end_time"] = sim.time();
+  j["first_dt"] = sim.firstTimeStep();
+  j["last_dt"] = sim.lastTimeStep();
+  j["wall_seconds"] = wall;
+  j["neighbour_pairs"] = cnt.pairs;
+  j["pairs_per_second"] = wall > 0 ? static_cast<double>(cnt.pairs) / wall : 0.0;
+  j["particle_steps_per_second"] =
+      wall > 0 ? static_cast<double>(cnt.steps) * static_cast<double>(sim.particles().nReal) / wall : 0.0;
+  j["mls_fallbacks"] = cnt.fallbacks;
+  j["wall_crossings"] = cnt.wallCrossings;
+  j["snapshots"] = snaps.count();
+  j["conservation"]["start"] = sumsJson(start);
+  j["conservation"]["end"] = sumsJson(end);
+  j["conservation"]["relative_energy_change"] =
+      start.energy() != 0.0 ? (end.energy() - start.energy()) / std::fabs(start.energy()) : 0.0;
+  j["conservation"]["relative_mass_change"] = (end.mass - start.mass) / start.mass;
+  nlohmann::json mats = nlohmann::json::array();
+  for (std::size_t k = 0; k < c.materials.size(); ++k)
+    mats.push_back({{"index", k}, {"name", c.materials[k].name}, {"eos", std::string(eosName(c.materials[k].eos))}});
+  j["materials"] = mats;
+  j["status"] = out.status;
+  if (!out.message.empty()) j["message"] = out.message;
+  {
+    AtomicFile f(o.outDir / "summary.json");
+    f.stream() << j.dump(2) << "\n";
+    f.commit();
+  }
+  log << fmt::format("{}: {} steps to t = {:.6e} s in {:.2f} s wall, {:.3e} pairs/s, energy change {:.3e}\n",
+                     out.status, cnt.steps, sim.time(), wall, j["pairs_per_second"].get<double>(),
+                     j["conservation"]["relative_energy_change"].get<double>());
+  return out;
+}
+
+}  // namespace
+
+RunOutcome runCase(const CaseSpec& c, const RunOptions& o) {
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+  switch (dimension(c.geometry.type)) {
+    case 1: return runTyped<1>(c, o);
+    case 2: return runTyped<2>(c, o);
+    default: return runTyped<3>(c, o);
+  }
+}
+
+std::string caseInfo(const CaseSpec& c) {
+  switch (dimension(c.geometry.type)) {
+    case 1: return infoTyped<1>(c);
+    case 2: return infoTyped<2>(c);
+    default: return infoTyped<3>(c);
+  }
+}
+
+}  // namespace undex

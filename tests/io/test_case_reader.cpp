@@ -1,0 +1,444 @@
+// The case-file reader: every error names the source, the line, the key and the reason.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "io/case.hpp"
+
+namespace undex {
+namespace {
+
+// A Sod shock tube. Tests edit it with `replaced` and find lines with `lineAt`, so the
+// expected line numbers are computed from the text, not typed by hand.
+const std::string kSod = R"(name = "sod"
+[geometry]
+type = "planar"
+min = [0.0]
+max = [1.0]
+[time]
+start = 0.0
+end = 0.2
+[output]
+times = [0.1, 0.2]
+[particles]
+dx = 0.0025
+[solver]
+formulation = "mls"
+[materials.gas]
+eos = "ideal-gas"
+gamma = 1.4
+[materials.gas.viscosity]
+alpha = 1.0
+[[regions]]
+material = "gas"
+min = [0.0]
+max = [0.5]
+density = 1.0
+pressure = 1.0
+edge_smoothing = 1.0
+[[regions]]
+material = "gas"
+min = [0.5]
+max = [1.0]
+density = 0.125
+pressure = 0.1
+[boundaries]
+xmin = "wall"
+xmax = "wall"
+)";
+
+/// `text` with the first occurrence of `from` replaced by `to` (which must exist).
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto pos = text.find(from);
+  EXPECT_NE(pos, std::string::npos) << "fixture does not contain: " << from;
+  if (pos != std::string::npos) text.replace(pos, from.size(), to);
+  return text;
+}
+
+/// 1-based line of the first occurrence of `needle` in `text`.
+int lineAt(const std::string& text, const std::string& needle, std::size_t from = 0) {
+  const auto pos = text.find(needle, from);
+  EXPECT_NE(pos, std::string::npos) << "text does not contain: " << needle;
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
+}
+
+bool contains(const std::string& haystack, const std::string& needle) {
+  return haystack.find(needle) != std::string::npos;
+}
+
+CaseError errorOf(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  try {
+    readCaseText(text, "sod.toml", overrides);
+  } catch (const CaseError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "expected a CaseError";
+  return CaseError("", -1, "", "");
+}
+
+TEST(CaseReader, ReadsTheSodCase) {
+  const CaseSpec c = readCaseText(kSod, "sod.toml");
+  EXPECT_EQ(c.source, "sod.toml");
+  EXPECT_EQ(c.name, "sod");
+  EXPECT_EQ(c.geometry.type, GeometryType::Planar);
+  EXPECT_EQ(c.geometry.max, std::vector<double>{1.0});
+  EXPECT_DOUBLE_EQ(c.time.end, 0.2);
+  EXPECT_DOUBLE_EQ(c.time.cfl, 0.3);  // default
+  EXPECT_EQ(c.output.times, (std::vector<double>{0.1, 0.2}));
+  EXPECT_DOUBLE_EQ(c.particles.dx, 0.0025);
+  ASSERT_EQ(c.materials.size(), 1u);
+  EXPECT_EQ(c.materials[0].name, "gas");
+  EXPECT_DOUBLE_EQ(std::get<IdealGas>(c.materials[0].eos).gamma, 1.4);
+  EXPECT_DOUBLE_EQ(c.materials[0].viscosity.beta, 2.0);  // default
+  ASSERT_EQ(c.regions.size(), 2u);
+  EXPECT_DOUBLE_EQ(c.regions[1].density, 0.125);
+  EXPECT_EQ(c.regions[1].velocity, std::vector<double>{0.0});
+  EXPECT_FALSE(c.regions[1].energy.has_value());
+  EXPECT_DOUBLE_EQ(c.regions[0].edgeSmoothing, 1.0);
+  EXPECT_EQ(c.boundaries[0][1].kind, BoundaryKind::Wall);
+}
+
+TEST(CaseReader, AcceptsIntegersForNumbersAndDefaultsTheNameToTheStem) {
+  const auto path = std::filesystem::temp_directory_path() / "undex_test_tube.toml";
+  {
+    std::ofstream out(path);
+    out << replaced(replaced(kSod, "name = \"sod\"\n", ""), "end = 0.2", "end = 1");
+  }
+  const CaseSpec c = readCaseFile(path.string());
+  std::filesystem::remove(path);
+  EXPECT_EQ(c.name, "undex_test_tube");
+  EXPECT_EQ(c.source, path.string());
+  EXPECT_DOUBLE_EQ(c.time.end, 1.0);
+}
+
+TEST(CaseReader, UnknownKeyNamesItAndSuggestsTheClosest) {
+  const std::string text = replaced(kSod, "end = 0.2", "end = 0.2\ncfll = 0.5");
+  const CaseError e = errorOf(text);
+  EXPECT_EQ(e.source(), "sod.toml");
+  EXPECT_EQ(e.line(), lineAt(text, "cfll"));
+  EXPECT_EQ(e.key(), "time.cfll");
+  EXPECT_EQ(std::string(e.what()),
+            "sod.toml:9: key 'time.cfll': unknown key in [time] (did you mean 'cfl'?)");
+
+  // At the top level and in a nested material table too.
+  const std::string top = replaced(kSod, "[particles]", "[partcles]");
+  EXPECT_EQ(errorOf(top).key(), "partcles");
+  EXPECT_TRUE(contains(errorOf(top).what(), "did you mean 'particles'?"));
+  const std::string nested = replaced(kSod, "alpha = 1.0", "alpah = 1.0");
+  const CaseError n = errorOf(nested);
+  EXPECT_EQ(n.key(), "materials.gas.viscosity.alpah");
+  EXPECT_EQ(n.line(), lineAt(nested, "alpah"));
+  EXPECT_TRUE(contains(n.what(), "did you mean 'alpha'?"));
+}
+
+TEST(CaseReader, UnknownKeyFarFromAnyListsTheAllowedOnes) {
+  const std::string text = replaced(kSod, "dx = 0.0025", "dx = 0.0025\nresolution = 3");
+  const CaseError e = errorOf(text);
+  EXPECT_EQ(e.key(), "particles.resolution");
+  EXPECT_TRUE(contains(e.what(), "allowed keys: dx, h_factor")) << e.what();
+}
+
+TEST(CaseReader, MissingRequiredKeyNamesItAndTheTableLine) {
+  const std::string text = replaced(kSod, "end = 0.2\n", "");
+  const CaseError e = errorOf(text);
+  EXPECT_EQ(e.key(), "time.end");
+  EXPECT_EQ(e.line(), lineAt(text, "[time]"));
+  EXPECT_TRUE(contains(e.what(), "missing required key in [time]")) << e.what();
+
+  const std::string noTable = replaced(kSod, "[particles]\ndx = 0.0025\n", "");
+  EXPECT_EQ(errorOf(noTable).key(), "particles");
+  EXPECT_TRUE(contains(errorOf(noTable).what(), "missing required table [particles]"));
+}
+
+TEST(CaseReader, WrongTypeSaysWhatWasFound) {
+  const std::string text = replaced(kSod, "density = 0.125", "density = \"heavy\"");
+  const CaseError e = errorOf(text);
+  EXPECT_EQ(e.key(), "regions[1].density");
+  EXPECT_EQ(e.line(), lineAt(text, "density = \"heavy\""));
+  EXPECT_TRUE(contains(e.what(), "expected a number, got a string 'heavy'")) << e.what();
+
+  const std::string flag = replaced(kSod, "times = [0.1, 0.2]", "times = [0.1, 0.2]\nfinal = 1");
+  EXPECT_EQ(errorOf(flag).key(), "output.final");
+  EXPECT_TRUE(contains(errorOf(flag).what(), "expected a boolean"));
+}
+
+TEST(CaseReader, WrongArrayLengthSaysHowManyPerAxis) {
+  const std::string text = replaced(kSod, "max = [0.5]", "max = [0.5, 1.0]");
+  const CaseError e = errorOf(text);
+  EXPECT_EQ(e.key(), "regions[0].max");
+  EXPECT_EQ(e.line(), lineAt(text, "max = [0.5, 1.0]"));
+  EXPECT_TRUE(contains(e.what(), "expected 1 number (one per axis x), got 2")) << e.what();
+}
+
+TEST(CaseReader, NegativeDensityIsRejected) {
+  const std::string text = replaced(kSod, "density = 0.125", "density = -0.125");
+  const CaseError e = errorOf(text);
+  EXPECT_EQ(e.source(), "sod.toml");
+  EXPECT_EQ(e.key(), "regions[1].density");
+  EXPECT_EQ(e.line(), lineAt(text, "density = -0.125"));
+  EXPECT_TRUE(contains(e.what(), "must be greater than 0, got -0.125")) << e.what();
+}
+
+TEST(CaseReader, DxLargerThanTheDomainIsRejected) {
+  const std::string text = replaced(kSod, "dx = 0.0025", "dx = 2");
+  const CaseError e = errorOf(text);
+  EXPECT_EQ(e.key(), "particles.dx");
+  EXPECT_EQ(e.line(), lineAt(text, "dx = 2"));
+  EXPECT_TRUE(contains(e.what(), "must not exceed the smallest domain extent, 1 along x")) << e.what();
+}
+
+TEST(CaseReader, EndBeforeStartIsRejected) {
+  const std::string text = replaced(replaced(kSod, "start = 0.0", "start = 0.3"), "end = 0.2", "end = 0.1");
+  const CaseError e = errorOf(text);
+  EXPECT_EQ(e.key(), "time.end");
+  EXPECT_EQ(e.line(), lineAt(text, "end = 0.1"));
+  EXPECT_TRUE(contains(e.what(), "must be greater than time.start = 0.3, got 0.1")) << e.what();
+}
+
+TEST(CaseReader, UnknownMaterialInARegionSuggestsTheClosest) {
+  const std::string text = replaced(kSod, "material = \"gas\"\nmin = [0.5]", "material = \"gsa\"\nmin = [0.5]");
+  const CaseError e = errorOf(text);
+  EXPECT_EQ(e.key(), "regions[1].material");
+  EXPECT_EQ(e.line(), lineAt(text, "\"gsa\""));
+  EXPECT_TRUE(contains(e.what(), "unknown material 'gsa' (defined: gas)")) << e.what();
+  EXPECT_TRUE(contains(e.what(), "did you mean 'gas'?")) << e.what();
+}
+
+TEST(CaseReader, ExactlyOneOfPressureAndEnergy) {
+  const std::string none = replaced(kSod, "pressure = 0.1\n", "");
+  const CaseError e = errorOf(none);
+  EXPECT_EQ(e.key(), "regions[1].pressure");
+  EXPECT_EQ(e.line(), lineAt(none, "[[regions]]", none.find("edge_smoothing")));
+  EXPECT_TRUE(contains(e.what(), "exactly one of pressure [Pa] and energy [J/kg] is required")) << e.what();
+
+  const std::string both = replaced(kSod, "pressure = 0.1", "pressure = 0.1\nenergy = 2.5");
+  const CaseError b = errorOf(both);
+  EXPECT_EQ(b.key(), "regions[1].energy");
+  EXPECT_EQ(b.line(), lineAt(both, "energy = 2.5"));
+  EXPECT_TRUE(contains(b.what(), "got both")) << b.what();
+}
+
+TEST(CaseReader, NegativePressureOfAnIdealGasIsRejected) {
+  const std::string text = replaced(kSod, "pressure = 0.1", "pressure = -0.1");
+  const CaseError e = errorOf(text);
+  EXPECT_EQ(e.key(), "regions[1].pressure");
+  EXPECT_TRUE(contains(e.what(), "must be at least 0 for material 'gas' (eos ideal-gas)")) << e.what();
+}
+
+TEST(CaseReader, BadGeometryTypeListsTheTypesAndSuggests) {
+  const std::string text = replaced(kSod, "type = \"planar\"", "type = \"planer\"");
+  const CaseError e = errorOf(text);
+  EXPECT_EQ(e.key(), "geometry.type");
+  EXPECT_EQ(e.line(), lineAt(text, "planer"));
+  EXPECT_TRUE(contains(e.what(), "unknown value 'planer'")) << e.what();
+  EXPECT_TRUE(contains(e.what(), "cartesian-3d")) << e.what();
+  EXPECT_TRUE(contains(e.what(), "did you mean 'planar'?")) << e.what();
+}
+
+TEST(CaseReader, UnknownEosIsRejected) {
+  const std::string text = replaced(kSod, "eos = \"ideal-gas\"", "eos = \"idealgas\"");
+  const CaseError e = errorOf(text);
+  EXPECT_EQ(e.key(), "materials.gas.eos");
+  EXPECT_TRUE(contains(e.what(), "did you mean 'ideal-gas'?")) << e.what();
+}
+
+TEST(CaseReader, OutputTimesMustAscendWithinTheRun) {
+  const std::string text = replaced(kSod, "times = [0.1, 0.2]", "times = [0.1, 0.05]");
+  const CaseError e = errorOf(text);
+  EXPECT_EQ(e.key(), "output.times[1]");
+  EXPECT_TRUE(contains(e.what(), "strictly ascending")) << e.what();
+  const CaseError late = errorOf(replaced(kSod, "times = [0.1, 0.2]", "times = [0.1, 0.3]"));
+  EXPECT_TRUE(contains(late.what(), "within [time.start, time.end] = [0, 0.2], got 0.3")) << late.what();
+}
+
+TEST(CaseReader, BoundaryKeysFollowTheGeometryAxes) {
+  const std::string text = replaced(kSod, "xmin = \"wall\"", "rmin = \"wall\"");
+  const CaseError e = errorOf(text);
+  EXPECT_EQ(e.key(), "boundaries.rmin");
+  EXPECT_TRUE(contains(e.what(), "(axes: x)")) << e.what();
+}
+
+TEST(CaseReader, OverridesAreAppliedBeforeValidation) {
+  const CaseSpec c = readCaseText(kSod, "sod.toml",
+                                  {"time.end=0.15", "particles.dx = 0.005", "regions.0.density=2",
+                                   "solver.formulation=conservative", "output.times=[0.05, 0.1]"});
+  EXPECT_DOUBLE_EQ(c.time.end, 0.15);
+  EXPECT_DOUBLE_EQ(c.particles.dx, 0.005);
+  EXPECT_DOUBLE_EQ(c.regions[0].density, 2.0);
+  EXPECT_DOUBLE_EQ(c.regions[1].density, 0.125);
+  EXPECT_EQ(c.solver.formulation, Formulation::Conservative);
+  EXPECT_EQ(c.output.times, (std::vector<double>{0.05, 0.1}));
+
+  // A table the file lacks is created.
+  const std::string noSolver = replaced(kSod, "[solver]\nformulation = \"mls\"\n", "");
+  EXPECT_EQ(readCaseText(noSolver, "sod.toml", {"solver.formulation=conservative"}).solver.formulation,
+            Formulation::Conservative);
+}
+
+TEST(CaseReader, OverriddenValuesGoThroughTheSameValidation) {
+  const CaseError e = errorOf(kSod, {"regions.1.density=-1"});
+  EXPECT_EQ(e.source(), "--set");
+  EXPECT_EQ(e.key(), "regions[1].density");
+  EXPECT_TRUE(contains(e.what(), "must be greater than 0, got -1 (from --set regions.1.density=-1)"))
+      << e.what();
+  // output.times = [0.1, 0.2] now lies beyond the new end time: reported against the file.
+  const CaseError late = errorOf(kSod, {"time.end=0.15"});
+  EXPECT_EQ(late.source(), "sod.toml");
+  EXPECT_EQ(late.key(), "output.times[1]");
+}
+
+TEST(CaseReader, BadOverridesNameTheKey) {
+  const CaseError unknown = errorOf(kSod, {"time.ned=0.1"});
+  EXPECT_EQ(unknown.source(), "--set");
+  EXPECT_EQ(unknown.line(), 0);
+  EXPECT_EQ(unknown.key(), "time.ned");
+  EXPECT_TRUE(contains(unknown.what(), "did you mean 'end'?")) << unknown.what();
+
+  const CaseError noEquals = errorOf(kSod, {"time.end"});
+  EXPECT_EQ(noEquals.source(), "--set");
+  EXPECT_TRUE(contains(noEquals.what(), "expected KEY=VALUE")) << noEquals.what();
+
+  const CaseError range = errorOf(kSod, {"regions.5.density=1"});
+  EXPECT_EQ(range.source(), "--set");
+  EXPECT_EQ(range.key(), "regions[5]");
+  EXPECT_TRUE(contains(range.what(), "index 5 is out of range: 'regions' has 2 elements")) << range.what();
+
+  const CaseError through = errorOf(kSod, {"time.end.value=1"});
+  EXPECT_EQ(through.source(), "--set");
+  EXPECT_EQ(through.key(), "time.end");
+  EXPECT_TRUE(contains(through.what(), "not a table")) << through.what();
+
+  const CaseError noIndex = errorOf(kSod, {"regions.density=1"});
+  EXPECT_EQ(noIndex.key(), "regions");
+  EXPECT_TRUE(contains(noIndex.what(), "must be an index")) << noIndex.what();
+}
+
+TEST(CaseReader, TomlSyntaxErrorReportsItsLine) {
+  const std::string text = replaced(kSod, "gamma = 1.4", "gamma = = 1.4");
+  const CaseError e = errorOf(text);
+  EXPECT_EQ(e.source(), "sod.toml");
+  EXPECT_EQ(e.line(), lineAt(text, "gamma = = 1.4"));
+  EXPECT_TRUE(contains(e.what(), "TOML syntax error")) << e.what();
+}
+
+TEST(CaseReader, ResolvedTomlReadsBackToTheSameCase) {
+  const CaseSpec a = readCaseText(kSod, "sod.toml", {"time.max_steps=100", "time.dt_collapse=1e-7"});
+  const std::string resolved = resolvedCaseToml(a);
+  // Every default is written out, and numbers in their shortest form.
+  EXPECT_TRUE(contains(resolved, "dt_max = 0.0")) << resolved;
+  EXPECT_TRUE(contains(resolved, "dx = 0.0025")) << resolved;
+  const CaseSpec b = readCaseText(resolved, "resolved.toml");
+
+  EXPECT_EQ(b.name, a.name);
+  EXPECT_EQ(b.geometry.type, a.geometry.type);
+  EXPECT_EQ(b.geometry.min, a.geometry.min);
+  EXPECT_EQ(b.geometry.max, a.geometry.max);
+  EXPECT_EQ(b.time.start, a.time.start);
+  EXPECT_EQ(b.time.end, a.time.end);
+  EXPECT_EQ(b.time.cfl, a.time.cfl);
+  EXPECT_EQ(b.time.accelFactor, a.time.accelFactor);
+  EXPECT_EQ(b.time.dtMax, a.time.dtMax);
+  EXPECT_EQ(b.time.maxSteps, 100);
+  EXPECT_EQ(b.time.dtCollapse, 1e-7);
+  EXPECT_EQ(b.output.times, a.output.times);
+  EXPECT_EQ(b.output.interval, a.output.interval);
+  EXPECT_EQ(b.output.initial, a.output.initial);
+  EXPECT_EQ(b.output.final, a.output.final);
+  EXPECT_EQ(b.output.progressSeconds, a.output.progressSeconds);
+  EXPECT_EQ(b.particles.dx, a.particles.dx);
+  EXPECT_EQ(b.particles.hFactor, a.particles.hFactor);
+  EXPECT_EQ(b.solver.formulation, a.solver.formulation);
+  EXPECT_EQ(b.solver.mlsConditionLimit, a.solver.mlsConditionLimit);
+  ASSERT_EQ(b.materials.size(), a.materials.size());
+  for (std::size_t i = 0; i < a.materials.size(); ++i) {
+    EXPECT_EQ(b.materials[i].name, a.materials[i].name);
+    EXPECT_EQ(b.materials[i].eos.index(), a.materials[i].eos.index());
+    EXPECT_EQ(std::get<IdealGas>(b.materials[i].eos).gamma, std::get<IdealGas>(a.materials[i].eos).gamma);
+    EXPECT_EQ(b.materials[i].viscosity.alpha, a.materials[i].viscosity.alpha);
+    EXPECT_EQ(b.materials[i].viscosity.beta, a.materials[i].viscosity.beta);
+    EXPECT_EQ(b.materials[i].viscosity.eta, a.materials[i].viscosity.eta);
+  }
+  ASSERT_EQ(b.regions.size(), a.regions.size());
+  for (std::size_t i = 0; i < a.regions.size(); ++i) {
+    EXPECT_EQ(b.regions[i].material, a.regions[i].material);
+    EXPECT_EQ(b.regions[i].boxMin, a.regions[i].boxMin);
+    EXPECT_EQ(b.regions[i].boxMax, a.regions[i].boxMax);
+    EXPECT_EQ(b.regions[i].density, a.regions[i].density);
+    EXPECT_EQ(b.regions[i].velocity, a.regions[i].velocity);
+    EXPECT_EQ(b.regions[i].pressure, a.regions[i].pressure);
+    EXPECT_EQ(b.regions[i].energy, a.regions[i].energy);
+    EXPECT_EQ(b.regions[i].edgeSmoothing, a.regions[i].edgeSmoothing);
+  }
+  for (std::size_t k = 0; k < 3; ++k) {
+    for (std::size_t side = 0; side < 2; ++side) {
+      EXPECT_EQ(b.boundaries[k][side].kind, a.boundaries[k][side].kind);
+    }
+  }
+  // And the text itself is a fixed point.
+  EXPECT_EQ(resolvedCaseToml(b), replaced(resolved, "(from sod.toml)", "(from resolved.toml)"));
+}
+
+TEST(CaseReader, RoundTripKeepsAwkwardNumbersExactly) {
+  const CaseSpec a = readCaseText(kSod, "sod.toml", {"particles.h_factor=1.3333333333333333",
+                                                       "regions.1.density=1e-300"});
+  const CaseSpec b = readCaseText(resolvedCaseToml(a), "resolved.toml");
+  EXPECT_EQ(b.particles.hFactor, a.particles.hFactor);
+  EXPECT_EQ(b.regions[1].density, 1e-300);
+}
+
+TEST(Geometry, DimensionsRadialIndexAndAxisNames) {
+  EXPECT_EQ(dimension(GeometryType::Spherical), 1);
+  EXPECT_EQ(dimension(GeometryType::Axisymmetric), 2);
+  EXPECT_EQ(dimension(GeometryType::Cartesian3D), 3);
+  EXPECT_EQ(radialIndex(GeometryType::Cylindrical), 1);
+  EXPECT_EQ(radialIndex(GeometryType::Spherical), 2);
+  EXPECT_EQ(radialIndex(GeometryType::Axisymmetric), 1);
+  EXPECT_EQ(radialIndex(GeometryType::Cartesian2D), 0);
+  EXPECT_EQ(axisNames(GeometryType::Axisymmetric), (std::vector<std::string>{"r", "z"}));
+  EXPECT_EQ(geometryName(GeometryType::Cartesian2D), "cartesian-2d");
+}
+
+TEST(CaseReader, AxisymmetricCaseReadsItsAxesAndBoundaries) {
+  const std::string text = R"(
+[geometry]
+type = "axisymmetric"
+min = [0, -0.1]
+max = [0.05, 0.1]
+[time]
+end = 1e-5
+[particles]
+dx = 0.001
+[materials.air]
+eos = "ideal-gas"
+gamma = 1.4
+[[regions]]
+material = "air"
+min = [0, -0.1]
+max = [0.05, 0.1]
+density = 1.2
+energy = 2.1e5
+velocity = [0, 10]
+[boundaries]
+rmin = "wall"
+zmax = "wall"
+)";
+  const CaseSpec c = readCaseText(text, "<text>");
+  EXPECT_EQ(c.name, "case");
+  EXPECT_EQ(c.regions[0].velocity, (std::vector<double>{0.0, 10.0}));
+  EXPECT_EQ(c.boundaries[0][0].kind, BoundaryKind::Wall);
+  EXPECT_EQ(c.boundaries[0][1].kind, BoundaryKind::Open);
+  EXPECT_EQ(c.boundaries[1][1].kind, BoundaryKind::Wall);
+
+  const CaseError negativeR = errorOf(replaced(text, "min = [0, -0.1]", "min = [-0.01, -0.1]"));
+  EXPECT_EQ(negativeR.key(), "geometry.min[0]");
+  EXPECT_TRUE(contains(negativeR.what(), "radial coordinate")) << negativeR.what();
+}
+
+}  // namespace
+}  // namespace undex
