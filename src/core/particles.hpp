@@ -88,4 +88,12 @@ struct Particles {
   }
 };
 
+/// Slots of the real particles listed in their initial order: orderById(P)[id] = slot.
+template <int D>
+std::vector<std::size_t> orderById(const Particles<D>& P) {
+  std::vector<std::size_t> slots(P.nReal);
+  for (std::size_t i = 0; i < P.nReal; ++i) slots[static_cast<std::size_t>(P.id[i])] = i;
+  return slots;
+}
+
 }  // namespace undex

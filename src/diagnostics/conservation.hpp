@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <vector>
 
 #include "core/particles.hpp"
 
@@ -16,13 +17,14 @@ struct ConservationSums {
   double energy() const { return kinetic + internal; }
 };
 
-/// Sums over the real particles in index order, sequentially, so the result does not
-/// depend on the thread count. Masses are true masses (rings and shells carry their
+/// Sums over the real particles in their initial order (by id), sequentially, so the
+/// result depends neither on the thread count nor on the current sort. Masses are true masses (rings and shells carry their
 /// 2πr and 4πr² factors), per unit area in 1D planar and per unit length in 2D Cartesian.
 template <int D>
 ConservationSums<D> conservationSums(const Particles<D>& P) {
   ConservationSums<D> s;
-  for (std::size_t i = 0; i < P.nReal; ++i) {
+  const std::vector<std::size_t> byId = orderById(P);
+  for (const std::size_t i : byId) {
     const double m = P.m[i];
     double v2 = 0.0;
     for (int k = 0; k < D; ++k) {

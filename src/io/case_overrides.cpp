@@ -1,10 +1,12 @@
 #include "io/case_overrides.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <charconv>
+#include <limits>
+#include <optional>
 #include <string_view>
-
-#include <fmt/format.h>
 
 #include "core/error.hpp"
 
@@ -111,8 +113,8 @@ void applyOne(toml::table& root, const std::string& text, ReadContext& ctx) {
       child = arr->get(*index);
     }
     if (!child->is_table() && !child->is_array()) {
-      bad(next, "cannot set a key below '" + next + "': it is " + describeNode(*child) +
-                    ", not a table");
+      bad(next,
+          "cannot set a key below '" + next + "': it is " + describeNode(*child) + ", not a table");
     }
     current = child;
     path = next;

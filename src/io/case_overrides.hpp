@@ -1,10 +1,10 @@
 // --set overrides: "dotted.key=VALUE" applied to a parsed case table before validation.
 #pragma once
 
+#include <toml++/toml.h>
+
 #include <string>
 #include <vector>
-
-#include <toml++/toml.h>
 
 #include "io/toml_table_reader.hpp"
 
@@ -16,7 +16,6 @@ namespace undex {
 /// Records every written path in `ctx` so later errors name "--set". Throws CaseError
 /// (source "--set") for a malformed override, an index out of range, or a path through
 /// a value that is not a table or array.
-void applyOverrides(toml::table& root, const std::vector<std::string>& overrides,
-                    ReadContext& ctx);
+void applyOverrides(toml::table& root, const std::vector<std::string>& overrides, ReadContext& ctx);
 
 }  // namespace undex

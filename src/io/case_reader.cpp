@@ -1,11 +1,11 @@
 // Case file (TOML) → validated CaseSpec. The schema and every message are documented in
 // docs/case-file.md; keep the two in step.
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include <fmt/format.h>
-#include <toml++/toml.h>
 
 #include "core/error.hpp"
 #include "io/case.hpp"
@@ -77,7 +77,8 @@ TimeSpec readTime(const TableReader& root) {
   spec.accelFactor = t.number("accel_factor", spec.accelFactor, Range::above(0.0));
   spec.dtMax = t.number("dt_max", spec.dtMax, Range::atLeast(0.0));
   spec.maxSteps = t.integer("max_steps", spec.maxSteps, Range::atLeast(0.0));
-  spec.dtCollapse = t.number("dt_collapse", spec.dtCollapse, Range::between(0.0, false, 1.0, false));
+  spec.dtCollapse =
+      t.number("dt_collapse", spec.dtCollapse, Range::between(0.0, false, 1.0, false));
   return spec;
 }
 
@@ -90,9 +91,10 @@ OutputSpec readOutput(const TableReader& root, const TimeSpec& time) {
   for (std::size_t i = 0; i < spec.times.size(); ++i) {
     const double ti = spec.times[i];
     if (ti < time.start || ti > time.end) {
-      o->failElement("times", i,
-                     fmt::format("must lie within [time.start, time.end] = [{}, {}], got {}",
-                                 formatNumber(time.start), formatNumber(time.end), formatNumber(ti)));
+      o->failElement(
+          "times", i,
+          fmt::format("must lie within [time.start, time.end] = [{}, {}], got {}",
+                      formatNumber(time.start), formatNumber(time.end), formatNumber(ti)));
     }
     if (i > 0 && ti <= spec.times[i - 1]) {
       o->failElement("times", i,
@@ -162,14 +164,15 @@ std::vector<MaterialSpec> readMaterials(const TableReader& root, const ReadConte
   for (const auto& [key, node] : mats.table()) {
     const std::string name(key.str());
     if (!node.is_table()) {
-      mats.fail(name, "expected a table [materials." + name + "] holding eos and its parameters, got " +
-                          describeNode(node));
+      mats.fail(name, "expected a table [materials." + name +
+                          "] holding eos and its parameters, got " + describeNode(node));
     }
     const TableReader m(*node.as_table(), mats.keyPath(name), ctx);
     std::vector<std::string> allowed = {"eos", "viscosity"};
     if (!m.has("eos")) {
       // Catch a misspelt "eos" before reporting it missing.
-      for (const auto& r : eosReaders()) allowed.insert(allowed.end(), r.keys.begin(), r.keys.end());
+      for (const auto& r : eosReaders())
+        allowed.insert(allowed.end(), r.keys.begin(), r.keys.end());
       m.allowOnly(allowed);
     }
     const std::string eos = m.requireString("eos");
@@ -188,8 +191,8 @@ std::vector<MaterialSpec> readMaterials(const TableReader& root, const ReadConte
 
 RegionSpec readRegion(const TableReader& r, const GeometrySpec& geometry,
                       const std::vector<MaterialSpec>& materials) {
-  r.allowOnly({"material", "min", "max", "density", "velocity", "pressure", "energy",
-               "edge_smoothing"});
+  r.allowOnly(
+      {"material", "min", "max", "density", "velocity", "pressure", "energy", "edge_smoothing"});
   RegionSpec spec;
   spec.material = r.requireString("material");
   const MaterialSpec* material = nullptr;
@@ -209,16 +212,18 @@ RegionSpec readRegion(const TableReader& r, const GeometrySpec& geometry,
   spec.boxMax = r.requireNumbers("max", dim, perAxis(geometry.type));
   for (std::size_t k = 0; k < dim; ++k) {
     if (spec.boxMax[k] <= spec.boxMin[k]) {
-      r.failElement("max", k,
-                    fmt::format("must be greater than {}.min[{}] = {} (axis {}), got {}", r.path(), k,
-                                formatNumber(spec.boxMin[k]), axes[k], formatNumber(spec.boxMax[k])));
+      r.failElement(
+          "max", k,
+          fmt::format("must be greater than {}.min[{}] = {} (axis {}), got {}", r.path(), k,
+                      formatNumber(spec.boxMin[k]), axes[k], formatNumber(spec.boxMax[k])));
     }
     if (spec.boxMax[k] <= geometry.min[k] || spec.boxMin[k] >= geometry.max[k]) {
       r.context().fail(
           r.line(), r.path(),
-          fmt::format("the box does not overlap the domain along {}: region [{}, {}], domain [{}, {}]",
-                      axes[k], formatNumber(spec.boxMin[k]), formatNumber(spec.boxMax[k]),
-                      formatNumber(geometry.min[k]), formatNumber(geometry.max[k])));
+          fmt::format(
+              "the box does not overlap the domain along {}: region [{}, {}], domain [{}, {}]",
+              axes[k], formatNumber(spec.boxMin[k]), formatNumber(spec.boxMax[k]),
+              formatNumber(geometry.min[k]), formatNumber(geometry.max[k])));
     }
   }
 
@@ -232,7 +237,8 @@ RegionSpec readRegion(const TableReader& r, const GeometrySpec& geometry,
                                  lineOf(r.find("pressure"))));
   }
   if (!spec.pressure && !spec.energy) {
-    r.fail("pressure", "missing: exactly one of pressure [Pa] and energy [J/kg] is required in [[regions]]");
+    r.fail("pressure",
+           "missing: exactly one of pressure [Pa] and energy [J/kg] is required in [[regions]]");
   }
   const std::string eos(eosName(material->eos));
   const EosReader* reader = findEosReader(eos);
@@ -256,13 +262,15 @@ std::vector<RegionSpec> readRegions(const TableReader& root, const GeometrySpec&
   const toml::node* node = root.find("regions");
   if (!node) root.fail("regions", "missing: at least one [[regions]] table is required");
   const toml::array* arr = node->as_array();
-  if (!arr) root.fail("regions", "expected an array of tables ([[regions]]), got " + describeNode(*node));
+  if (!arr)
+    root.fail("regions", "expected an array of tables ([[regions]]), got " + describeNode(*node));
   if (arr->empty()) root.fail("regions", "at least one [[regions]] table is required, got none");
   std::vector<RegionSpec> regions;
   for (std::size_t i = 0; i < arr->size(); ++i) {
     const toml::node& element = *arr->get(i);
     if (!element.is_table()) {
-      root.failElement("regions", i, "expected a table ([[regions]]), got " + describeNode(element));
+      root.failElement("regions", i,
+                       "expected a table ([[regions]]), got " + describeNode(element));
     }
     regions.push_back(readRegion(TableReader(*element.as_table(), elementPath("regions", i), ctx),
                                  geometry, materials));
@@ -279,7 +287,8 @@ void readBoundaries(const TableReader& root, CaseSpec& c) {
     keys.push_back(a + "min");
     keys.push_back(a + "max");
   }
-  b->allowOnly(keys, "for " + geometryName(c.geometry.type) + " geometry (axes: " + join(axes) + ")");
+  b->allowOnly(keys,
+               "for " + geometryName(c.geometry.type) + " geometry (axes: " + join(axes) + ")");
   for (std::size_t k = 0; k < axes.size(); ++k) {
     for (std::size_t side = 0; side < 2; ++side) {
       const std::string kind = b->choice(keys[2 * k + side], {"wall", "open"}, "open");
@@ -288,8 +297,8 @@ void readBoundaries(const TableReader& root, CaseSpec& c) {
   }
 }
 
-CaseSpec readCase(const std::string& text, const std::string& source, const std::string& defaultName,
-                  const std::vector<std::string>& overrides) {
+CaseSpec readCase(const std::string& text, const std::string& source,
+                  const std::string& defaultName, const std::vector<std::string>& overrides) {
   toml::table table;
   try {
     table = toml::parse(std::string_view(text), std::string_view(source));

@@ -1,8 +1,8 @@
 // CaseSpec → TOML text of the fully resolved case (every key, defaults included).
+#include <toml++/toml.h>
+
 #include <charconv>
 #include <sstream>
-
-#include <toml++/toml.h>
 
 #include "io/case.hpp"
 #include "io/eos_reader.hpp"
@@ -113,8 +113,7 @@ std::string resolvedCaseToml(const CaseSpec& c) {
   root.insert("particles", std::move(particles));
 
   toml::table solver;
-  solver.insert("formulation",
-                c.solver.formulation == Formulation::Mls ? "mls" : "conservative");
+  solver.insert("formulation", c.solver.formulation == Formulation::Mls ? "mls" : "conservative");
   solver.insert("mls_condition_limit", c.solver.mlsConditionLimit);
   root.insert("solver", std::move(solver));
 
@@ -166,7 +165,7 @@ std::string resolvedCaseToml(const CaseSpec& c) {
   }
   std::ostringstream text;
   text << toml::toml_formatter{root, toml::toml_formatter::default_flags &
-                                           ~toml::format_flags::indent_sub_tables}
+                                         ~toml::format_flags::indent_sub_tables}
        << "\n";
   return header + "\n" + shortenFloats(text.str());
 }

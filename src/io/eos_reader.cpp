@@ -25,8 +25,8 @@ EosReader fromParams(std::vector<Param<M>> params, double minPressure, double mi
   r.read = [params](const TableReader& t) {
     M model{};
     for (const auto& p : params) {
-      model.*p.member = p.fallback ? t.number(p.key, *p.fallback, p.range)
-                                   : t.requireNumber(p.key, p.range);
+      model.*p.member =
+          p.fallback ? t.number(p.key, *p.fallback, p.range) : t.requireNumber(p.key, p.range);
     }
     return Eos{model};
   };

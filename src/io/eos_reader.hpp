@@ -2,13 +2,13 @@
 // Adding a model: one entry in eosReaders() (eos_reader.cpp) listing its parameters.
 #pragma once
 
+#include <toml++/toml.h>
+
 #include <functional>
 #include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <toml++/toml.h>
 
 #include "eos/eos.hpp"
 #include "io/toml_table_reader.hpp"
@@ -16,8 +16,8 @@
 namespace undex {
 
 struct EosReader {
-  std::string_view name;                 ///< the case-file spelling, e.g. "ideal-gas"
-  std::vector<std::string> keys;         ///< its parameter keys in [materials.X]
+  std::string_view name;                        ///< the case-file spelling, e.g. "ideal-gas"
+  std::vector<std::string> keys;                ///< its parameter keys in [materials.X]
   std::function<Eos(const TableReader&)> read;  ///< reads and range-checks the parameters
   std::function<void(const Eos&, toml::table&)> write;  ///< writes the parameters back
   /// Smallest initial pressure [Pa] and specific energy [J/kg] a region may give.

@@ -34,8 +34,7 @@ class SnapshotWriter {
       header += "rho,p,e,h,mat\n";
       out << header;
       // Real particles in their initial order, whatever the current sort.
-      std::vector<std::size_t> byId(P.nReal);
-      for (std::size_t i = 0; i < P.nReal; ++i) byId[static_cast<std::size_t>(P.id[i])] = i;
+      const std::vector<std::size_t> byId = orderById(P);
       fmt::memory_buffer buf;
       for (const std::size_t i : byId) {
         buf.clear();

@@ -1,11 +1,11 @@
 #include "io/toml_table_reader.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <numeric>
-
-#include <fmt/format.h>
 
 #include "core/error.hpp"
 
@@ -18,8 +18,8 @@ char foldCase(char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A
 bool isBareKey(std::string_view key) {
   if (key.empty()) return false;
   return std::all_of(key.begin(), key.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-           c == '_' || c == '-';
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-';
   });
 }
 
@@ -99,21 +99,29 @@ std::string formatNumber(double v) {
 
 std::string describeNode(const toml::node& node) {
   switch (node.type()) {
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
     case toml::node_type::string: {
       std::string s = *node.value<std::string>();
       if (s.size() > 40) s = s.substr(0, 37) + "...";
       return "a string '" + s + "'";
     }
-    case toml::node_type::integer: return fmt::format("an integer {}", *node.value<int64_t>());
+    case toml::node_type::integer:
+      return fmt::format("an integer {}", *node.value<int64_t>());
     case toml::node_type::floating_point:
       return "a floating-point number " + formatNumber(*node.value<double>());
-    case toml::node_type::boolean: return *node.value<bool>() ? "a boolean true" : "a boolean false";
-    case toml::node_type::date: return "a date";
-    case toml::node_type::time: return "a time";
-    case toml::node_type::date_time: return "a date-time";
-    default: return "nothing";
+    case toml::node_type::boolean:
+      return *node.value<bool>() ? "a boolean true" : "a boolean false";
+    case toml::node_type::date:
+      return "a date";
+    case toml::node_type::time:
+      return "a time";
+    case toml::node_type::date_time:
+      return "a date-time";
+    default:
+      return "nothing";
   }
 }
 
@@ -173,10 +181,10 @@ void TableReader::allowOnly(const std::vector<std::string>& allowed, std::string
     }
   }
   if (!first) return;
-  std::string reason = "unknown key";
-  if (!path_.empty()) reason += " in [" + path_ + "]";
-  if (!note.empty()) reason += " " + std::string(note);
-  ctx_->fail(firstLine, keyPath(first->str()), reason, suggestion(first->str(), allowed, "allowed keys"));
+  const std::string reason = fmt::format("unknown key{}{}", path_.empty() ? "" : fmt::format(" in [{}]", path_),
+                                         note.empty() ? std::string() : fmt::format(" {}", note));
+  ctx_->fail(firstLine, keyPath(first->str()), reason,
+             suggestion(first->str(), allowed, "allowed keys"));
 }
 
 void TableReader::fail(std::string_view key, const std::string& reason,
@@ -243,8 +251,8 @@ long TableReader::integer(std::string_view key, long fallback, const Range& rang
     return static_cast<long>(*i);
   }
   // A float with an integral value (max_steps = 1e5) is taken as that integer.
-  if (auto d = node->value_exact<double>(); d && std::isfinite(*d) && std::floor(*d) == *d &&
-                                            std::fabs(*d) < 9.0e18) {
+  if (auto d = node->value_exact<double>();
+      d && std::isfinite(*d) && std::floor(*d) == *d && std::fabs(*d) < 9.0e18) {
     if (!range.contains(*d)) fail(key, "must be " + range.describe() + ", got " + formatNumber(*d));
     return static_cast<long>(*d);
   }

@@ -2,14 +2,14 @@
 // the line, the full dotted key and the reason (STYLE habit 8).
 #pragma once
 
+#include <toml++/toml.h>
+
 #include <cstddef>
 #include <initializer_list>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <toml++/toml.h>
 
 namespace undex {
 

@@ -1,12 +1,12 @@
 // The case-file reader: every error names the source, the line, the key and the reason.
-#include <cstdio>
+#include <gtest/gtest.h>
+
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <variant>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "core/error.hpp"
 #include "io/case.hpp"
@@ -65,7 +65,8 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 int lineAt(const std::string& text, const std::string& needle, std::size_t from = 0) {
   const auto pos = text.find(needle, from);
   EXPECT_NE(pos, std::string::npos) << "text does not contain: " << needle;
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
+  return 1 +
+         static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
 }
 
 bool contains(const std::string& haystack, const std::string& needle) {
@@ -190,11 +191,13 @@ TEST(CaseReader, DxLargerThanTheDomainIsRejected) {
   const CaseError e = errorOf(text);
   EXPECT_EQ(e.key(), "particles.dx");
   EXPECT_EQ(e.line(), lineAt(text, "dx = 2"));
-  EXPECT_TRUE(contains(e.what(), "must not exceed the smallest domain extent, 1 along x")) << e.what();
+  EXPECT_TRUE(contains(e.what(), "must not exceed the smallest domain extent, 1 along x"))
+      << e.what();
 }
 
 TEST(CaseReader, EndBeforeStartIsRejected) {
-  const std::string text = replaced(replaced(kSod, "start = 0.0", "start = 0.3"), "end = 0.2", "end = 0.1");
+  const std::string text =
+      replaced(replaced(kSod, "start = 0.0", "start = 0.3"), "end = 0.2", "end = 0.1");
   const CaseError e = errorOf(text);
   EXPECT_EQ(e.key(), "time.end");
   EXPECT_EQ(e.line(), lineAt(text, "end = 0.1"));
@@ -202,7 +205,8 @@ TEST(CaseReader, EndBeforeStartIsRejected) {
 }
 
 TEST(CaseReader, UnknownMaterialInARegionSuggestsTheClosest) {
-  const std::string text = replaced(kSod, "material = \"gas\"\nmin = [0.5]", "material = \"gsa\"\nmin = [0.5]");
+  const std::string text =
+      replaced(kSod, "material = \"gas\"\nmin = [0.5]", "material = \"gsa\"\nmin = [0.5]");
   const CaseError e = errorOf(text);
   EXPECT_EQ(e.key(), "regions[1].material");
   EXPECT_EQ(e.line(), lineAt(text, "\"gsa\""));
@@ -215,7 +219,8 @@ TEST(CaseReader, ExactlyOneOfPressureAndEnergy) {
   const CaseError e = errorOf(none);
   EXPECT_EQ(e.key(), "regions[1].pressure");
   EXPECT_EQ(e.line(), lineAt(none, "[[regions]]", none.find("edge_smoothing")));
-  EXPECT_TRUE(contains(e.what(), "exactly one of pressure [Pa] and energy [J/kg] is required")) << e.what();
+  EXPECT_TRUE(contains(e.what(), "exactly one of pressure [Pa] and energy [J/kg] is required"))
+      << e.what();
 
   const std::string both = replaced(kSod, "pressure = 0.1", "pressure = 0.1\nenergy = 2.5");
   const CaseError b = errorOf(both);
@@ -228,7 +233,8 @@ TEST(CaseReader, NegativePressureOfAnIdealGasIsRejected) {
   const std::string text = replaced(kSod, "pressure = 0.1", "pressure = -0.1");
   const CaseError e = errorOf(text);
   EXPECT_EQ(e.key(), "regions[1].pressure");
-  EXPECT_TRUE(contains(e.what(), "must be at least 0 for material 'gas' (eos ideal-gas)")) << e.what();
+  EXPECT_TRUE(contains(e.what(), "must be at least 0 for material 'gas' (eos ideal-gas)"))
+      << e.what();
 }
 
 TEST(CaseReader, BadGeometryTypeListsTheTypesAndSuggests) {
@@ -254,7 +260,8 @@ TEST(CaseReader, OutputTimesMustAscendWithinTheRun) {
   EXPECT_EQ(e.key(), "output.times[1]");
   EXPECT_TRUE(contains(e.what(), "strictly ascending")) << e.what();
   const CaseError late = errorOf(replaced(kSod, "times = [0.1, 0.2]", "times = [0.1, 0.3]"));
-  EXPECT_TRUE(contains(late.what(), "within [time.start, time.end] = [0, 0.2], got 0.3")) << late.what();
+  EXPECT_TRUE(contains(late.what(), "within [time.start, time.end] = [0, 0.2], got 0.3"))
+      << late.what();
 }
 
 TEST(CaseReader, BoundaryKeysFollowTheGeometryAxes) {
@@ -277,15 +284,17 @@ TEST(CaseReader, OverridesAreAppliedBeforeValidation) {
 
   // A table the file lacks is created.
   const std::string noSolver = replaced(kSod, "[solver]\nformulation = \"mls\"\n", "");
-  EXPECT_EQ(readCaseText(noSolver, "sod.toml", {"solver.formulation=conservative"}).solver.formulation,
-            Formulation::Conservative);
+  EXPECT_EQ(
+      readCaseText(noSolver, "sod.toml", {"solver.formulation=conservative"}).solver.formulation,
+      Formulation::Conservative);
 }
 
 TEST(CaseReader, OverriddenValuesGoThroughTheSameValidation) {
   const CaseError e = errorOf(kSod, {"regions.1.density=-1"});
   EXPECT_EQ(e.source(), "--set");
   EXPECT_EQ(e.key(), "regions[1].density");
-  EXPECT_TRUE(contains(e.what(), "must be greater than 0, got -1 (from --set regions.1.density=-1)"))
+  EXPECT_TRUE(
+      contains(e.what(), "must be greater than 0, got -1 (from --set regions.1.density=-1)"))
       << e.what();
   // output.times = [0.1, 0.2] now lies beyond the new end time: reported against the file.
   const CaseError late = errorOf(kSod, {"time.end=0.15"});
@@ -307,7 +316,8 @@ TEST(CaseReader, BadOverridesNameTheKey) {
   const CaseError range = errorOf(kSod, {"regions.5.density=1"});
   EXPECT_EQ(range.source(), "--set");
   EXPECT_EQ(range.key(), "regions[5]");
-  EXPECT_TRUE(contains(range.what(), "index 5 is out of range: 'regions' has 2 elements")) << range.what();
+  EXPECT_TRUE(contains(range.what(), "index 5 is out of range: 'regions' has 2 elements"))
+      << range.what();
 
   const CaseError through = errorOf(kSod, {"time.end.value=1"});
   EXPECT_EQ(through.source(), "--set");
@@ -328,7 +338,8 @@ TEST(CaseReader, TomlSyntaxErrorReportsItsLine) {
 }
 
 TEST(CaseReader, ResolvedTomlReadsBackToTheSameCase) {
-  const CaseSpec a = readCaseText(kSod, "sod.toml", {"time.max_steps=100", "time.dt_collapse=1e-7"});
+  const CaseSpec a =
+      readCaseText(kSod, "sod.toml", {"time.max_steps=100", "time.dt_collapse=1e-7"});
   const std::string resolved = resolvedCaseToml(a);
   // Every default is written out, and numbers in their shortest form.
   EXPECT_TRUE(contains(resolved, "dt_max = 0.0")) << resolved;
@@ -359,7 +370,8 @@ TEST(CaseReader, ResolvedTomlReadsBackToTheSameCase) {
   for (std::size_t i = 0; i < a.materials.size(); ++i) {
     EXPECT_EQ(b.materials[i].name, a.materials[i].name);
     EXPECT_EQ(b.materials[i].eos.index(), a.materials[i].eos.index());
-    EXPECT_EQ(std::get<IdealGas>(b.materials[i].eos).gamma, std::get<IdealGas>(a.materials[i].eos).gamma);
+    EXPECT_EQ(std::get<IdealGas>(b.materials[i].eos).gamma,
+              std::get<IdealGas>(a.materials[i].eos).gamma);
     EXPECT_EQ(b.materials[i].viscosity.alpha, a.materials[i].viscosity.alpha);
     EXPECT_EQ(b.materials[i].viscosity.beta, a.materials[i].viscosity.beta);
     EXPECT_EQ(b.materials[i].viscosity.eta, a.materials[i].viscosity.eta);
@@ -385,8 +397,8 @@ TEST(CaseReader, ResolvedTomlReadsBackToTheSameCase) {
 }
 
 TEST(CaseReader, RoundTripKeepsAwkwardNumbersExactly) {
-  const CaseSpec a = readCaseText(kSod, "sod.toml", {"particles.h_factor=1.3333333333333333",
-                                                       "regions.1.density=1e-300"});
+  const CaseSpec a = readCaseText(
+      kSod, "sod.toml", {"particles.h_factor=1.3333333333333333", "regions.1.density=1e-300"});
   const CaseSpec b = readCaseText(resolvedCaseToml(a), "resolved.toml");
   EXPECT_EQ(b.particles.hFactor, a.particles.hFactor);
   EXPECT_EQ(b.regions[1].density, 1e-300);

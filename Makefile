@@ -1,0 +1,53 @@
+# The two commands of the README: `make run` and `make test`.
+# Both install missing Debian packages first (when run as root), then configure and build.
+
+PRESET   ?= release
+BUILD    := build
+JOBS     ?= $(shell nproc)
+UNDEX    := $(BUILD)/bin/undex
+PYTHON   := /usr/bin/python3
+CASE     ?= cases/sod.toml
+CASE_NAME = $(basename $(notdir $(CASE)))
+
+# Debian packages the build, the tests and the plots need.
+DEB_PACKAGES := cmake g++ make pkg-config libtomlplusplus-dev libcli11-dev libfmt-dev \
+                nlohmann-json3-dev libgtest-dev libbenchmark-dev python3-matplotlib python3-numpy
+
+.PHONY: all deps configure build run test validate clean
+
+all: build
+
+deps:
+	@missing=$$(for p in $(DEB_PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q 'install ok installed' || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  if [ "$$(id -u)" = 0 ]; then \
+	    echo "make: installing $$missing"; \
+	    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing >/dev/null || exit 1; \
+	  else \
+	    echo "make: missing Debian packages: $$missing (run as root, or: sudo apt-get install $$missing)"; exit 1; \
+	  fi; \
+	fi
+
+configure: deps
+	@cmake --preset $(PRESET) >/dev/null
+
+build: configure
+	@cmake --build $(BUILD) -j $(JOBS)
+
+run: build
+	@mkdir -p runs
+	$(UNDEX) run $(CASE) -o runs/$(CASE_NAME)
+	@if [ -f validation/$(CASE_NAME)/plot_$(CASE_NAME).py ]; then \
+	  $(PYTHON) validation/$(CASE_NAME)/plot_$(CASE_NAME).py runs/$(CASE_NAME) -o runs/$(CASE_NAME)/$(CASE_NAME).png; fi
+	@echo "make: outputs of $(CASE_NAME) are in runs/$(CASE_NAME)/ (summary.json, snapshots/, undex.log, $(CASE_NAME).png)"
+
+# CI builds with -Werror (the ci preset shares the release build directory).
+test: PRESET = ci
+test: build
+	@ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+validate: build
+	@bash validation/validate.sh $(UNDEX)
+
+clean:
+	rm -rf $(BUILD) build-debug build-sanitize

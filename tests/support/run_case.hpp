@@ -1,0 +1,25 @@
+// Helpers for tests that run a case from cases/ in-process.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "io/case.hpp"
+#include "sim/simulation.hpp"
+
+namespace undex::testing {
+
+/// A case from the repository's cases/ folder with overrides, snapshots switched off.
+inline CaseSpec loadCase(const std::string& name, std::vector<std::string> overrides = {}) {
+  overrides.insert(overrides.begin(), "output.times=[]");
+  return readCaseFile(std::string(UNDEX_SOURCE_DIR) + "/cases/" + name, overrides);
+}
+
+/// Advance a simulation to the case's end time.
+template <int D>
+void runToEnd(Simulation<D>& sim) {
+  const double end = sim.spec().time.end;
+  while (sim.time() < end) sim.step(end);
+}
+
+}  // namespace undex::testing
