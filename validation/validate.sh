@@ -15,7 +15,7 @@ results=validation/sod/results.md
   echo
   echo "L1 = mean |ρ − ρ_exact| over the particles at t = 0.2 (exact: Toro 2009, §4)."
   echo
-  echo "| run | particles | L1(ρ) | energy change | steps | wall s | pairs/s |"
+  echo "| run | particles | L1(ρ) | energy balance error | steps | wall s | pairs/s |"
   echo "|---|---|---|---|---|---|---|"
 } > "$results.tmp"
 for f in mls conservative; do
@@ -28,7 +28,7 @@ for f in mls conservative; do
 import json, sys
 s = json.load(open(sys.argv[1] + "/summary.json"))
 print(f"| {sys.argv[3]} | {s['particles']} | {float(sys.argv[2]):.4e} | "
-      f"{s['conservation']['relative_energy_change']:.2e} | {s['steps']} | "
+      f"{s['conservation']['energy_balance_error']:.2e} | {s['steps']} | "
       f"{s['wall_seconds']:.2f} | {s['pairs_per_second']:.3e} |")
 PY
   done
@@ -40,7 +40,7 @@ $py - "$dir" "$l1" "2D strip mls dx=1/400" >> "$results.tmp" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1] + "/summary.json"))
 print(f"| {sys.argv[3]} | {s['particles']} | {float(sys.argv[2]):.4e} | "
-      f"{s['conservation']['relative_energy_change']:.2e} | {s['steps']} | "
+      f"{s['conservation']['energy_balance_error']:.2e} | {s['steps']} | "
       f"{s['wall_seconds']:.2f} | {s['pairs_per_second']:.3e} |")
 PY
 cp "$out/sod_mls_800/sod.png" validation/sod/sod_mls_800.png

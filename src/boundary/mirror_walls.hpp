@@ -2,8 +2,10 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
+#include "boundary/velocity_program.hpp"
 #include "core/particles.hpp"
 
 namespace undex {
@@ -14,7 +16,11 @@ struct MirrorPlane {
   int axis = 0;
   double position = 0.0;
   int side = 0;
-  double velocity = 0.0;  ///< normal velocity of the wall [m/s] (0: fixed)
+  double velocity = 0.0;  ///< velocity of the wall along its axis [m/s] (0: fixed)
+  /// A piston's prescribed velocity; position(t) = position0 + ∫u dt. Empty: fixed wall.
+  std::optional<VelocityProgram> program;
+  double position0 = 0.0;
+  double time0 = 0.0;
 };
 
 /// Mirror particles for a set of planes (DESIGN §2, Boundaries): position reflected,
@@ -28,12 +34,21 @@ class MirrorWalls {
   explicit MirrorWalls(std::vector<MirrorPlane> planes) : planes_(std::move(planes)) {}
 
   const std::vector<MirrorPlane>& planes() const { return planes_; }
+
+  /// Move the pistons to where their programs put them at time t.
+  void setTime(double t) {
+    for (auto& w : planes_) {
+      if (!w.program) continue;
+      w.position = w.position0 + w.program->displacement(w.time0, t);
+      w.velocity = w.program->at(t);
+    }
+  }
   bool empty() const { return planes_.empty(); }
 
-  /// Rebuild the mirror particles after the real ones; `reach` is the largest distance
-  /// from a wall at which a particle can be a neighbour of a particle across it.
+  /// Append mirror particles (after the real ones and any mirrors already there, which
+  /// are mirrored too); `reach` is the largest distance from a wall at which a particle
+  /// can be a neighbour of a particle across it.
   void build(Particles<D>& P, double reach) const {
-    P.resizeState(P.nReal);
     for (const auto& w : planes_) {
       const std::size_t n = P.size();
       for (std::size_t j = 0; j < n; ++j) {

@@ -32,6 +32,9 @@ struct Particles {
   std::array<std::vector<double>, D> a;
   std::vector<double> drho, de, dh;
   std::vector<double> maxMu;  ///< largest |μ_ij| of the particle's pairs, for dt
+  /// Rate of work done on the particle by mirror particles (walls, axis, pistons) [W]:
+  /// the part of d/dt[m(e + v²/2)] that the mirror neighbours cause.
+  std::vector<double> boundaryPower;
   std::vector<std::uint8_t> fallback;  ///< 1 when the MLS matrix was ill-conditioned
 
   std::size_t size() const { return rho.size(); }
@@ -69,6 +72,7 @@ struct Particles {
     de.assign(nReal, 0.0);
     dh.assign(nReal, 0.0);
     maxMu.assign(nReal, 0.0);
+    boundaryPower.assign(nReal, 0.0);
     fallback.assign(nReal, 0);
   }
   /// Copy the state of particle `from` to slot `to` (used to make mirror particles).

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "boundary/velocity_program.hpp"
 #include "eos/eos.hpp"
 
 namespace undex {
@@ -98,12 +99,24 @@ struct RegionSpec {
 };
 
 enum class BoundaryKind {
-  Open,  ///< nothing: a free surface
-  Wall,  ///< rigid mirror wall at the domain face
+  Open,    ///< nothing: a free surface
+  Wall,    ///< rigid mirror wall at the domain face
+  Axis,    ///< the symmetry axis r = 0 (a mirror: v_r negated)
+  Piston,  ///< a mirror wall that starts at the face and moves with a prescribed velocity
 };
 
 struct BoundarySpec {
   BoundaryKind kind = BoundaryKind::Open;
+  VelocityProgram velocity;  ///< pistons: velocity along the axis [m/s] (signed)
+};
+
+/// A circular (2D Cartesian) or spherical (3D) piston centred at `center`, whose radius
+/// grows with the prescribed velocity; particles start only outside it. It mirrors the
+/// particles about its surface (v_r' = 2u − v_r).
+struct RadialPistonSpec {
+  std::vector<double> center;  ///< [m]
+  double radius = 0.0;         ///< initial radius [m]
+  VelocityProgram velocity;    ///< dR/dt [m/s]
 };
 
 struct CaseSpec {
@@ -118,6 +131,7 @@ struct CaseSpec {
   std::vector<RegionSpec> regions;
   /// boundaries[axis][side], side 0 = min face, 1 = max face.
   std::array<std::array<BoundarySpec, 2>, 3> boundaries{};
+  std::optional<RadialPistonSpec> radialPiston;
 };
 
 /// Read, override and validate a case file. `overrides` are "dotted.key=VALUE" strings

@@ -278,22 +278,78 @@ std::vector<RegionSpec> readRegions(const TableReader& root, const GeometrySpec&
   return regions;
 }
 
+/// `velocity = U` (constant) or `times = [...]` with `velocities = [...]` (piecewise linear).
+VelocityProgram readVelocityProgram(const TableReader& t) {
+  VelocityProgram prog;
+  const bool constant = t.has("velocity");
+  if (constant && (t.has("times") || t.has("velocities")))
+    t.fail("velocity", "give either velocity or times/velocities, not both");
+  if (constant) {
+    prog.times = {0.0};
+    prog.velocities = {t.requireNumber("velocity")};
+    return prog;
+  }
+  if (!t.has("times") && !t.has("velocities"))
+    t.fail("velocity", "missing: a piston needs velocity [m/s] or times [s] with velocities [m/s]");
+  prog.times = t.requireNumbers("times");
+  prog.velocities = t.requireNumbers("velocities", prog.times.size(), "one per entry of times");
+  if (prog.times.empty()) t.fail("times", "must not be empty");
+  for (std::size_t k = 1; k < prog.times.size(); ++k)
+    if (!(prog.times[k] > prog.times[k - 1]))
+      t.failElement("times", k, fmt::format("must be strictly ascending, got {} after {}",
+                                            formatNumber(prog.times[k]), formatNumber(prog.times[k - 1])));
+  return prog;
+}
+
 void readBoundaries(const TableReader& root, CaseSpec& c) {
+  const auto axes = axisNames(c.geometry.type);
+  const bool radial = radialIndex(c.geometry.type) > 0;
+  // In radial geometries a domain that starts at r = 0 has the axis there.
+  const bool onAxis = radial && c.geometry.min[0] == 0.0;
+  if (onAxis) c.boundaries[0][0].kind = BoundaryKind::Axis;
   const auto b = root.optionalTable("boundaries");
   if (!b) return;
-  const auto axes = axisNames(c.geometry.type);
   std::vector<std::string> keys;
   for (const auto& a : axes) {
     keys.push_back(a + "min");
     keys.push_back(a + "max");
   }
-  b->allowOnly(keys,
-               "for " + geometryName(c.geometry.type) + " geometry (axes: " + join(axes) + ")");
+  std::vector<std::string> allowed = keys;
+  const bool cartesian = c.geometry.type == GeometryType::Cartesian2D || c.geometry.type == GeometryType::Cartesian3D;
+  if (cartesian) allowed.push_back("radial_piston");
+  b->allowOnly(allowed, "for " + geometryName(c.geometry.type) + " geometry (axes: " + join(axes) + ")");
   for (std::size_t k = 0; k < axes.size(); ++k) {
     for (std::size_t side = 0; side < 2; ++side) {
-      const std::string kind = b->choice(keys[2 * k + side], {"wall", "open"}, "open");
-      c.boundaries[k][side].kind = kind == "wall" ? BoundaryKind::Wall : BoundaryKind::Open;
+      const std::string& key = keys[2 * k + side];
+      BoundarySpec& spec = c.boundaries[k][side];
+      const bool axisFace = onAxis && k == 0 && side == 0;
+      const toml::node* node = b->find(key);
+      if (node && node->is_table()) {
+        const TableReader t(*node->as_table(), b->keyPath(key), b->context());
+        t.allowOnly({"type", "velocity", "times", "velocities"});
+        t.choice("type", {"piston"});
+        if (axisFace) t.fail("type", "the face r = 0 is the symmetry axis; it cannot be a piston");
+        spec.kind = BoundaryKind::Piston;
+        spec.velocity = readVelocityProgram(t);
+        continue;
+      }
+      if (axisFace && node && node->is_string() && node->value<std::string>() != "axis")
+        b->fail(key, fmt::format("the face r = 0 is the symmetry axis (mirrored, v_r negated), got '{}'",
+                                 *node->value<std::string>()),
+                "write " + key + " = \"axis\" or leave it out");
+      std::vector<std::string> kinds{"wall", "open"};
+      if (axisFace) kinds = {"axis"};
+      const std::string kind = b->choice(key, kinds, axisFace ? "axis" : "open");
+      spec.kind = kind == "wall" ? BoundaryKind::Wall : kind == "axis" ? BoundaryKind::Axis : BoundaryKind::Open;
     }
+  }
+  if (const auto rp = cartesian ? b->optionalTable("radial_piston") : std::nullopt) {
+    rp->allowOnly({"center", "radius", "velocity", "times", "velocities"});
+    RadialPistonSpec spec;
+    spec.center = rp->requireNumbers("center", axes.size(), perAxis(c.geometry.type));
+    spec.radius = rp->requireNumber("radius", Range::above(0.0));
+    spec.velocity = readVelocityProgram(*rp);
+    c.radialPiston = spec;
   }
 }
 

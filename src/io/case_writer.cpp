@@ -149,11 +149,34 @@ std::string resolvedCaseToml(const CaseSpec& c) {
 
   toml::table boundaries;
   const auto axes = axisNames(c.geometry.type);
+  auto program = [&](toml::table& t, const VelocityProgram& v) {
+    t.insert("times", toArray(v.times));
+    t.insert("velocities", toArray(v.velocities));
+  };
   for (std::size_t k = 0; k < axes.size(); ++k) {
     for (std::size_t side = 0; side < 2; ++side) {
-      const bool wall = c.boundaries[k][side].kind == BoundaryKind::Wall;
-      boundaries.insert(axes[k] + (side == 0 ? "min" : "max"), wall ? "wall" : "open");
+      const BoundarySpec& b = c.boundaries[k][side];
+      const std::string key = axes[k] + (side == 0 ? "min" : "max");
+      switch (b.kind) {
+        case BoundaryKind::Open: boundaries.insert(key, "open"); break;
+        case BoundaryKind::Wall: boundaries.insert(key, "wall"); break;
+        case BoundaryKind::Axis: boundaries.insert(key, "axis"); break;
+        case BoundaryKind::Piston: {
+          toml::table t;
+          t.insert("type", "piston");
+          program(t, b.velocity);
+          boundaries.insert(key, std::move(t));
+          break;
+        }
+      }
     }
+  }
+  if (c.radialPiston) {
+    toml::table t;
+    t.insert("center", toArray(c.radialPiston->center));
+    t.insert("radius", c.radialPiston->radius);
+    program(t, c.radialPiston->velocity);
+    boundaries.insert("radial_piston", std::move(t));
   }
   root.insert("boundaries", std::move(boundaries));
 

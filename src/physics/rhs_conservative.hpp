@@ -32,7 +32,8 @@ inline std::size_t conservativeParticleRhs(Particles<D>& P, const CellList<D>& c
   const auto& visc = opt.viscosity;
 
   Vec<D> acc{};
-  double drho = 0.0, de = 0.0, maxMu = 0.0;
+  double drho = 0.0, de = 0.0, maxMu = 0.0, boundary = 0.0;
+  const std::size_t nReal = P.nReal;
   std::size_t pairs = 0;
   cells.forEachCandidate(xi, [&](std::uint32_t j) {
     if (j == i) return;
@@ -64,6 +65,12 @@ inline std::size_t conservativeParticleRhs(Particles<D>& P, const CellList<D>& c
     for (int k = 0; k < D; ++k) acc[k] -= mj_ * pair * gradW[k];
     drho += mj_ * vDotGrad;
     de += 0.5 * mj_ * pair * vDotGrad;
+    // d/dt of m_i(e_i + v_i²/2) from a mirror j: −½ m_i m_j P_ij (v_i + v_j)·∇W_ij.
+    if (j >= nReal) {
+      double vsum = 0.0;
+      for (int k = 0; k < D; ++k) vsum += (2.0 * vi[k] - vij[k]) * gradW[k];
+      boundary -= 0.5 * mj_ * pair * vsum;
+    }
   });
   P.drho[i] = drho;
   for (int k = 0; k < D; ++k) P.a[k][i] = acc[k];
@@ -71,6 +78,7 @@ inline std::size_t conservativeParticleRhs(Particles<D>& P, const CellList<D>& c
   // ∇·v_i = −ρ̇_i/ρ_i in this form; ḣ = (h/d) ∇·v.
   P.dh[i] = -hi / D * drho / rhoi;
   P.maxMu[i] = maxMu;
+  P.boundaryPower[i] = P.m[i] * boundary;
   P.fallback[i] = 0;
   (void)opt.alpha;
   return pairs;

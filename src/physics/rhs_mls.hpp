@@ -25,6 +25,9 @@ struct MlsSums {
   std::array<Basis, D> velocity{};  ///< f = (v_j − v_i)_k
   Basis force{};                    ///< f = −(p_i + p_j) + Π_ij
   std::array<Basis, D> work{};      ///< f = ½ (−(p_i + p_j) + Π_ij)(v_j − v_i)_k
+  /// Mirror neighbours only: f = ½ (−(p_i + p_j) + Π_ij)(v_i + v_j)_k, whose divergence-like
+  /// sum is the rate at which the mirrors change the particle's total energy.
+  std::array<Basis, D> boundary{};
   double maxMu = 0.0;
   std::size_t pairs = 0;
 };
@@ -58,6 +61,7 @@ inline std::size_t mlsParticleRhs(Particles<D>& P, const CellList<D>& cells, con
   const double pi = P.p[i], rhoi = P.rho[i], ci = P.c[i];
   const int mi = P.mat[i];
   const auto& visc = opt.viscosity;
+  const std::size_t nReal = P.nReal;
 
   detail::MlsSums<D> s;
   cells.forEachCandidate(xi, [&](std::uint32_t j) {
@@ -91,6 +95,12 @@ inline std::size_t mlsParticleRhs(Particles<D>& P, const CellList<D>& cells, con
         s.work[k][b] += ew * q[b];
       }
     }
+    if (j >= nReal) {
+      for (int k = 0; k < D; ++k) {
+        const double bw = 0.5 * fw * (2.0 * vi[k] + dv[k]);
+        for (int b = 0; b < Mm::N; ++b) s.boundary[k][b] += bw * q[b];
+      }
+    }
   });
 
   const double cond = s.moments.invert();
@@ -98,6 +108,7 @@ inline std::size_t mlsParticleRhs(Particles<D>& P, const CellList<D>& cells, con
   double divV = 0.0;  // Σ (v_j − v_i)·∇φ_j
   double work = 0.0;  // Σ ½ f_ij (v_j − v_i)·∇φ_j
   double dvrdr = 0.0;
+  double boundary = 0.0;  // Σ_{mirror j} ½ f_ij (v_i + v_j)·∇φ_j
   const bool ill = !(cond <= opt.conditionLimit);
   if (!ill) {
     gradP = s.moments.gradientOf(s.force, invH);
@@ -106,6 +117,7 @@ inline std::size_t mlsParticleRhs(Particles<D>& P, const CellList<D>& cells, con
       if (k == 0) dvrdr = dvk;
       divV += dvk;
       work += s.moments.gradientOf(s.work[k], invH)[k];
+      boundary += s.moments.gradientOf(s.boundary[k], invH)[k];
     }
   } else {
     // Too few or collinear neighbours: ∇φ_j ≈ V_j ∇_i W_ij, the plain kernel gradient.
@@ -132,6 +144,7 @@ inline std::size_t mlsParticleRhs(Particles<D>& P, const CellList<D>& cells, con
       divV += dvg;
       work += 0.5 * f * dvg;
       dvrdr += dv[0] * gradPhi[0];
+      if (j >= nReal) boundary += 0.5 * f * (2.0 * dot(vi, gradPhi) + dvg);
     });
   }
 
@@ -146,6 +159,7 @@ inline std::size_t mlsParticleRhs(Particles<D>& P, const CellList<D>& cells, con
   P.de[i] = work * invRho - opt.alpha * pi * hoop * invRho;
   P.dh[i] = hi / D * divV;
   P.maxMu[i] = s.maxMu;
+  P.boundaryPower[i] = P.m[i] * invRho * boundary;
   P.fallback[i] = ill ? 1 : 0;
   return s.pairs;
 }

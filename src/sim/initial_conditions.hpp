@@ -34,8 +34,9 @@ bool regionContains(const RegionSpec& r, const double* x, int dim);
 /// Particles of the case: state from the regions (later regions overwrite earlier ones,
 /// blended over their smoothed edges), mass = ρ × lattice volume, h = h_factor · dx,
 /// e from the EOS where a pressure is given.
-template <int D>
-Particles<D> makeParticles(const CaseSpec& c, const std::vector<Eos>& eos) {
+/// `admit(x)` may refuse a lattice point (e.g. one inside a piston).
+template <int D, class Admit>
+Particles<D> makeParticles(const CaseSpec& c, const std::vector<Eos>& eos, Admit&& admit) {
   const Lattice lat = makeLattice(c);
   const int alpha = radialIndex(c.geometry.type);
   std::size_t total = 1;
@@ -70,6 +71,9 @@ Particles<D> makeParticles(const CaseSpec& c, const std::vector<Eos>& eos) {
       rem /= static_cast<std::size_t>(lat.count[k]);
       x[k] = c.geometry.min[k] + (static_cast<double>(idx[k]) + 0.5) * lat.spacing[k];
     }
+    Vec<D> xv;
+    for (int k = 0; k < D; ++k) xv[k] = x[k];
+    if (!admit(xv)) continue;
     int mat = -1;
     for (std::size_t r = 0; r < c.regions.size(); ++r)
       if (regionContains(c.regions[r], x, D)) mat = regionMat[r];

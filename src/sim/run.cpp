@@ -168,8 +168,13 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
   j["snapshots"] = snaps.count();
   j["conservation"]["start"] = sumsJson(start);
   j["conservation"]["end"] = sumsJson(end);
-  j["conservation"]["relative_energy_change"] =
-      start.energy() != 0.0 ? (end.energy() - start.energy()) / std::fabs(start.energy()) : 0.0;
+  // Energy balance: what the fluid gained minus what the boundaries did on it, relative
+  // to the largest of the energies involved (the start energy may be zero, e.g. cold water).
+  const double work = sim.boundaryWork();
+  const double scale = std::max({std::fabs(start.energy()), std::fabs(end.energy()), std::fabs(work), 1e-300});
+  j["conservation"]["energy_change"] = end.energy() - start.energy();
+  j["conservation"]["boundary_work"] = work;
+  j["conservation"]["energy_balance_error"] = (end.energy() - start.energy() - work) / scale;
   j["conservation"]["relative_mass_change"] = (end.mass - start.mass) / start.mass;
   nlohmann::json mats = nlohmann::json::array();
   for (std::size_t k = 0; k < c.materials.size(); ++k)
@@ -182,9 +187,9 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
     f.stream() << j.dump(2) << "\n";
     f.commit();
   }
-  log << fmt::format("{}: {} steps to t = {:.6e} s in {:.2f} s wall, {:.3e} pairs/s, energy change {:.3e}\n",
+  log << fmt::format("{}: {} steps to t = {:.6e} s in {:.2f} s wall, {:.3e} pairs/s, energy balance error {:.3e}\n",
                      out.status, cnt.steps, sim.time(), wall, j["pairs_per_second"].get<double>(),
-                     j["conservation"]["relative_energy_change"].get<double>());
+                     j["conservation"]["energy_balance_error"].get<double>());
   return out;
 }
 

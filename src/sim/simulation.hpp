@@ -5,12 +5,14 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
 
 #include "boundary/mirror_walls.hpp"
+#include "boundary/radial_piston.hpp"
 #include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "core/particles.hpp"
@@ -60,12 +62,35 @@ class Simulation {
 
     std::vector<MirrorPlane> planes;
     for (int k = 0; k < D; ++k)
-      for (int side = 0; side < 2; ++side)
-        if (c.boundaries[k][side].kind == BoundaryKind::Wall)
-          planes.push_back({k, side == 0 ? c.geometry.min[k] : c.geometry.max[k], side, 0.0});
+      for (int side = 0; side < 2; ++side) {
+        const BoundarySpec& b = c.boundaries[k][side];
+        if (b.kind == BoundaryKind::Open) continue;
+        MirrorPlane w;
+        w.axis = k;
+        w.side = side;
+        w.position = w.position0 = side == 0 ? c.geometry.min[k] : c.geometry.max[k];
+        w.time0 = c.time.start;
+        if (b.kind == BoundaryKind::Piston) {
+          w.program = b.velocity;
+          w.velocity = b.velocity.at(c.time.start);
+        }
+        planes.push_back(w);
+      }
     walls_ = MirrorWalls<D>(std::move(planes));
+    const double reach0 = CubicSpline<D>::kSupport * c.particles.hFactor * c.particles.dx;
+    if (c.radialPiston) {
+      const auto& rp = *c.radialPiston;
+      if (rp.radius < reach0)
+        throw CaseError(c.source, 0, "boundaries.radial_piston.radius",
+                        fmt::format("must be at least the kernel support 2 h0 = {:g} m, got {:g} m (mirrors "
+                                    "would fold through the centre)",
+                                    reach0, rp.radius));
+      Vec<D> centre;
+      for (int k = 0; k < D; ++k) centre[k] = rp.center[k];
+      piston_.emplace(centre, rp.radius, c.time.start, rp.velocity);
+    }
 
-    P_ = makeParticles<D>(c, eos_);
+    P_ = makeParticles<D>(c, eos_, [this](const Vec<D>& x) { return !piston_ || !piston_->inside(x); });
     sortByCell();
     updateEos();
     evaluate();
@@ -79,6 +104,10 @@ class Simulation {
   double firstTimeStep() const { return dtFirst_; }
   double lastTimeStep() const { return dtLast_; }
   ConservationSums<D> conservation() const { return conservationSums(P_); }
+  /// Work done on the fluid by the boundaries since the start [J] (per unit area in 1D
+  /// planar, per unit length in 2D Cartesian); E(t) − E(0) − boundaryWork() measures the
+  /// formulation's energy error.
+  double boundaryWork() const { return boundaryWork_; }
   const CaseSpec& spec() const { return case_; }
 
   /// Advance one step toward tTarget (never past it); returns the step taken.
@@ -97,12 +126,20 @@ class Simulation {
     }
     if ((counters_.steps + 1) % kSortInterval == 0) sortByCell();
     integrator_.kickDrift(P_, dt);
+    const double tNew = reaches ? tTarget : t_ + dt;
+    walls_.setTime(tNew);
+    if (piston_) {
+      piston_->setTime(tNew);
+      counters_.wallCrossings += piston_->reflectCrossings(P_);
+    }
     counters_.wallCrossings += walls_.reflectCrossings(P_);
     updateEos();
+    const double powerBefore = boundaryPower_;
     evaluate();
+    boundaryWork_ += 0.5 * dt * (powerBefore + boundaryPower_);
     integrator_.finalKick(P_, dt);
     updateEos();
-    t_ = reaches ? tTarget : t_ + dt;
+    t_ = tNew;
     ++counters_.steps;
     dtLast_ = dt;
     checkState("after the step");
@@ -133,12 +170,16 @@ class Simulation {
   /// Mirror particles, neighbour structure and right-hand side at the current state.
   void evaluate() {
     const double reach = CubicSpline<D>::kSupport * maxSmoothingLength();
+    P_.resizeState(P_.nReal);
+    if (piston_) piston_->build(P_, reach);
     walls_.build(P_, reach);
     cells_.build(P_.x, P_.size(), reach);
     const RhsStats st = case_.solver.formulation == Formulation::Mls ? computeRhsMls(P_, cells_, opt_)
                                                                      : computeRhsConservative(P_, cells_, opt_);
     counters_.pairs += st.pairs;
     counters_.fallbacks += st.fallbacks;
+    boundaryPower_ = 0.0;
+    for (std::size_t i = 0; i < P_.nReal; ++i) boundaryPower_ += P_.boundaryPower[i];
   }
 
   /// Re-order the real particles by cell so that neighbours sit close in memory.
@@ -170,6 +211,7 @@ class Simulation {
     permute(P_.de);
     permute(P_.dh);
     permute(P_.maxMu);
+    permute(P_.boundaryPower);
     permute(P_.fallback);
   }
 
@@ -197,6 +239,8 @@ class Simulation {
   RhsOptions opt_;
   TimeStepLimits limits_;
   MirrorWalls<D> walls_;
+  std::optional<RadialPiston<D>> piston_;
+  double boundaryPower_ = 0.0, boundaryWork_ = 0.0;
   Particles<D> P_;
   CellList<D> cells_;
   LeapFrog<D> integrator_;

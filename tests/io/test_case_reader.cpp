@@ -437,15 +437,23 @@ density = 1.2
 energy = 2.1e5
 velocity = [0, 10]
 [boundaries]
-rmin = "wall"
 zmax = "wall"
 )";
   const CaseSpec c = readCaseText(text, "<text>");
   EXPECT_EQ(c.name, "case");
   EXPECT_EQ(c.regions[0].velocity, (std::vector<double>{0.0, 10.0}));
-  EXPECT_EQ(c.boundaries[0][0].kind, BoundaryKind::Wall);
+  // A domain that starts at r = 0 has the symmetry axis there, without being told.
+  EXPECT_EQ(c.boundaries[0][0].kind, BoundaryKind::Axis);
   EXPECT_EQ(c.boundaries[0][1].kind, BoundaryKind::Open);
   EXPECT_EQ(c.boundaries[1][1].kind, BoundaryKind::Wall);
+
+  // Saying so is allowed; calling the axis a wall is not.
+  EXPECT_EQ(readCaseText(replaced(text, "zmax = \"wall\"", "rmin = \"axis\"\nzmax = \"wall\""), "<text>")
+                .boundaries[0][0].kind,
+            BoundaryKind::Axis);
+  const CaseError wallOnAxis = errorOf(replaced(text, "zmax = \"wall\"", "rmin = \"wall\"\nzmax = \"wall\""));
+  EXPECT_EQ(wallOnAxis.key(), "boundaries.rmin");
+  EXPECT_TRUE(contains(wallOnAxis.what(), "axis")) << wallOnAxis.what();
 
   const CaseError negativeR = errorOf(replaced(text, "min = [0, -0.1]", "min = [-0.01, -0.1]"));
   EXPECT_EQ(negativeR.key(), "geometry.min[0]");

@@ -1,0 +1,188 @@
+// The cell-linked list against brute force, in 1D, 2D and 3D.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <numeric>
+#include <random>
+#include <type_traits>
+#include <vector>
+
+#include "core/vec.hpp"
+#include "neighbors/cell_list.hpp"
+
+namespace undex {
+namespace {
+
+template <int D>
+using Coords = std::array<std::vector<double>, D>;
+
+template <int D>
+Vec<D> pointOf(const Coords<D>& x, std::size_t i) {
+  Vec<D> p;
+  for (int k = 0; k < D; ++k) p[k] = x[k][i];
+  return p;
+}
+
+/// n points uniform in [0, 1]^D, then `outliers` points far away (up to ±1e4 per axis),
+/// so that the bounding box is huge and the grid-size cap must grow the cells.
+template <int D>
+Coords<D> randomCloud(std::size_t n, std::size_t outliers, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::uniform_real_distribution<double> far(-1e4, 1e4);
+  Coords<D> x;
+  for (int k = 0; k < D; ++k) x[k].resize(n + outliers);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < D; ++k) x[k][i] = unit(rng);
+  for (std::size_t i = n; i < n + outliers; ++i)
+    for (int k = 0; k < D; ++k) x[k][i] = far(rng);
+  // Two outliers sitting next to each other far away: they must still find each other.
+  if (outliers >= 2)
+    for (int k = 0; k < D; ++k) x[k][n + 1] = x[k][n] + 0.3 * (k + 1) * 0.01;
+  return x;
+}
+
+/// Checks, for every particle, that the cell-list neighbours within R (candidates filtered
+/// by distance) are exactly the brute-force ones, and that no candidate is visited twice.
+template <int D>
+void expectMatchesBruteForce(const Coords<D>& x, std::size_t n, double R, const CellList<D>& cl) {
+  std::size_t totalPairs = 0;
+  std::vector<std::uint32_t> candidates, found, expected;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec<D> xi = pointOf<D>(x, i);
+    candidates.clear();
+    cl.forEachCandidate(xi, [&](std::uint32_t j) { candidates.push_back(j); });
+    std::sort(candidates.begin(), candidates.end());
+    ASSERT_EQ(std::adjacent_find(candidates.begin(), candidates.end()), candidates.end())
+        << "particle " << i << " visited a candidate twice";
+    ASSERT_TRUE(candidates.empty() || candidates.back() < n) << "candidate beyond n";
+    found.clear();
+    for (const auto j : candidates)
+      if (norm2(pointOf<D>(x, j) - xi) < R * R) found.push_back(j);
+    expected.clear();
+    for (std::size_t j = 0; j < n; ++j)
+      if (norm2(pointOf<D>(x, j) - xi) < R * R) expected.push_back(static_cast<std::uint32_t>(j));
+    ASSERT_EQ(found, expected) << "particle " << i;
+    totalPairs += expected.size();
+  }
+  // The fixture must be dense enough for the comparison to mean something.
+  EXPECT_GT(totalPairs, 5 * n);
+}
+
+template <int D>
+void expectPermutation(const CellList<D>& cl, std::size_t n) {
+  std::vector<std::uint32_t> ord(cl.order().begin(), cl.order().end());
+  ASSERT_EQ(ord.size(), n);
+  std::sort(ord.begin(), ord.end());
+  std::vector<std::uint32_t> iota(n);
+  std::iota(iota.begin(), iota.end(), 0u);
+  EXPECT_EQ(ord, iota);
+}
+
+template <class T>
+class CellListRandom : public ::testing::Test {};
+
+using Dims = ::testing::Types<std::integral_constant<int, 1>, std::integral_constant<int, 2>,
+                              std::integral_constant<int, 3>>;
+TYPED_TEST_SUITE(CellListRandom, Dims);
+
+// Radii giving a few tens of neighbours per particle for 3000 points in the unit cube,
+// with a grid small enough (< 4n + 64 cells) that the cap does not act.
+template <int D>
+constexpr double kRadius = D == 1 ? 0.004 : (D == 2 ? 0.05 : 0.12);
+
+TYPED_TEST(CellListRandom, MatchesBruteForce) {
+  constexpr int D = TypeParam::value;
+  const std::size_t n = 3000;
+  const auto x = randomCloud<D>(n, 0, 20240601u + D);
+  CellList<D> cl;
+  cl.build(x, n, kRadius<D>);
+  EXPECT_EQ(cl.size(), n);
+  EXPECT_EQ(cl.cellSize(), kRadius<D>);  // no cap: cells exactly the requested size
+  expectMatchesBruteForce<D>(x, n, kRadius<D>, cl);
+  expectPermutation<D>(cl, n);
+}
+
+TYPED_TEST(CellListRandom, MatchesBruteForceWithFarOutliers) {
+  constexpr int D = TypeParam::value;
+  const std::size_t n = 3000, outliers = 5;
+  const auto x = randomCloud<D>(n, outliers, 777u + D);
+  CellList<D> cl;
+  cl.build(x, n + outliers, kRadius<D>);
+  // The bounding box spans ~2e4 per axis, so the cap must have grown the cells.
+  EXPECT_GT(cl.cellSize(), kRadius<D>);
+  expectMatchesBruteForce<D>(x, n + outliers, kRadius<D>, cl);
+  expectPermutation<D>(cl, n + outliers);
+}
+
+TYPED_TEST(CellListRandom, BinsOnlyTheFirstN) {
+  constexpr int D = TypeParam::value;
+  const std::size_t n = 2000;
+  const auto x = randomCloud<D>(2 * n, 0, 99u + D);
+  CellList<D> cl;
+  cl.build(x, n, kRadius<D>);
+  EXPECT_EQ(cl.size(), n);
+  expectMatchesBruteForce<D>(x, n, kRadius<D>, cl);  // asserts every candidate < n
+  expectPermutation<D>(cl, n);
+}
+
+TYPED_TEST(CellListRandom, EmptyAndSingleParticle) {
+  constexpr int D = TypeParam::value;
+  Coords<D> x;
+  CellList<D> cl;
+  cl.build(x, 0, 0.1);
+  EXPECT_EQ(cl.size(), 0u);
+  EXPECT_TRUE(cl.order().empty());
+  int calls = 0;
+  cl.forEachCandidate(Vec<D>{}, [&](std::uint32_t) { ++calls; });
+  EXPECT_EQ(calls, 0);
+
+  for (int k = 0; k < D; ++k) x[k] = {0.5 + k};
+  cl.build(x, 1, 0.1);
+  EXPECT_EQ(cl.size(), 1u);
+  ASSERT_EQ(cl.order().size(), 1u);
+  EXPECT_EQ(cl.order()[0], 0u);
+  std::vector<std::uint32_t> seen;
+  cl.forEachCandidate(pointOf<D>(x, 0), [&](std::uint32_t j) { seen.push_back(j); });
+  EXPECT_EQ(seen, std::vector<std::uint32_t>{0u});
+}
+
+TEST(CellList, OrderIsByCellThenIndex1D) {
+  // Cells of 0.1 from x = 0: cell(0.95) = 9, cell(0.05) = 0, cell(0.55) = 5,
+  // cell(0.15) = 1, cell(0.0) = 0. Counting sort, stable in index: 1, 4 | 3 | 2 | 0.
+  Coords<1> x{std::vector<double>{0.95, 0.05, 0.55, 0.15, 0.0}};
+  CellList<1> cl;
+  cl.build(x, 5, 0.1);
+  const std::vector<std::uint32_t> ord(cl.order().begin(), cl.order().end());
+  EXPECT_EQ(ord, (std::vector<std::uint32_t>{1, 4, 3, 2, 0}));
+  // Around 0.05 (cell 0) the candidates are cells 0 and 1: particles 1, 4, 3.
+  std::vector<std::uint32_t> seen;
+  cl.forEachCandidate(Vec<1>{{0.05}}, [&](std::uint32_t j) { seen.push_back(j); });
+  EXPECT_EQ(seen, (std::vector<std::uint32_t>{1, 4, 3}));
+}
+
+TEST(CellList, RebuildReplacesPreviousState) {
+  // A list reused for a smaller, different set must forget the old one.
+  Coords<2> big = randomCloud<2>(500, 0, 5u);
+  CellList<2> cl;
+  cl.build(big, 500, 0.05);
+  Coords<2> small{std::vector<double>{0.0, 0.01, 3.0}, std::vector<double>{0.0, 0.0, 3.0}};
+  cl.build(small, 3, 0.05);
+  EXPECT_EQ(cl.size(), 3u);
+  expectPermutation<2>(cl, 3);
+  std::vector<std::uint32_t> seen;
+  cl.forEachCandidate(Vec<2>{{0.0, 0.0}}, [&](std::uint32_t j) { seen.push_back(j); });
+  std::sort(seen.begin(), seen.end());
+  // Particle 2 is 3 m away, but the 3 × 3 block may still contain it only if the cap
+  // made the cells ≥ 1.5 m; either way 0 and 1 must be there and nothing ≥ 3.
+  ASSERT_GE(seen.size(), 2u);
+  EXPECT_EQ(seen[0], 0u);
+  EXPECT_EQ(seen[1], 1u);
+  EXPECT_LT(seen.back(), 3u);
+}
+
+}  // namespace
+}  // namespace undex
