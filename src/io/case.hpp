@@ -91,6 +91,11 @@ struct RegionSpec {
   std::vector<double> boxMax;  ///< [m]
   double density = 0.0;        ///< [kg/m³]
   std::vector<double> velocity;  ///< [m/s], one per axis (zeros if not given)
+  /// Instead of `velocity`: a velocity of this magnitude along x − center (negative:
+  /// toward the centre) [m/s]; in radial geometries and 2D axisymmetric the distance is
+  /// taken in the particles' own coordinates (r, or (r, z)).
+  std::optional<double> radialVelocity;
+  std::vector<double> center;  ///< [m], for radialVelocity (the origin if not given)
   std::optional<double> pressure;  ///< [Pa]; exactly one of pressure and energy
   std::optional<double> energy;    ///< specific internal energy [J/kg]
   /// Width of the tanh edge of the region, in units of particles.dx; 0 = sharp.

@@ -192,7 +192,8 @@ std::vector<MaterialSpec> readMaterials(const TableReader& root, const ReadConte
 RegionSpec readRegion(const TableReader& r, const GeometrySpec& geometry,
                       const std::vector<MaterialSpec>& materials) {
   r.allowOnly(
-      {"material", "min", "max", "density", "velocity", "pressure", "energy", "edge_smoothing"});
+      {"material", "min", "max", "density", "velocity", "radial_velocity", "center", "pressure", "energy",
+       "edge_smoothing"});
   RegionSpec spec;
   spec.material = r.requireString("material");
   const MaterialSpec* material = nullptr;
@@ -229,6 +230,13 @@ RegionSpec readRegion(const TableReader& r, const GeometrySpec& geometry,
 
   spec.density = r.requireNumber("density", Range::above(0.0));
   spec.velocity = r.numbers("velocity", std::vector<double>(dim, 0.0), dim, perAxis(geometry.type));
+  spec.radialVelocity = r.optionalNumber("radial_velocity");
+  if (spec.radialVelocity && r.has("velocity"))
+    r.fail("radial_velocity", fmt::format("give either velocity or radial_velocity, not both (velocity on line {})",
+                                          lineOf(r.find("velocity"))));
+  if (r.has("center") && !spec.radialVelocity)
+    r.fail("center", "center only goes with radial_velocity");
+  spec.center = r.numbers("center", std::vector<double>(dim, 0.0), dim, perAxis(geometry.type));
   spec.pressure = r.optionalNumber("pressure");
   spec.energy = r.optionalNumber("energy");
   if (spec.pressure && spec.energy) {

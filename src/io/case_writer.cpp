@@ -139,7 +139,12 @@ std::string resolvedCaseToml(const CaseSpec& c) {
     region.insert("min", toArray(r.boxMin));
     region.insert("max", toArray(r.boxMax));
     region.insert("density", r.density);
-    region.insert("velocity", toArray(r.velocity));
+    if (r.radialVelocity) {
+      region.insert("radial_velocity", *r.radialVelocity);
+      region.insert("center", toArray(r.center));
+    } else {
+      region.insert("velocity", toArray(r.velocity));
+    }
     if (r.pressure) region.insert("pressure", *r.pressure);
     if (r.energy) region.insert("energy", *r.energy);
     region.insert("edge_smoothing", r.edgeSmoothing);

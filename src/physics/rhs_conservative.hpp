@@ -1,4 +1,5 @@
-// Standard (conservative) SPH with symmetric pair forces, selectable beside the MLS form.
+// Standard (conservative) SPH with symmetric pair forces, selectable beside the MLS form,
+// in planar, cylindrical/axisymmetric and spherical geometry.
 #pragma once
 
 #include <cmath>
@@ -12,28 +13,46 @@
 
 namespace undex {
 
-/// Monaghan (1992, ARA&A 30, Eqs. 2.15, 2.21, 2.27–2.29) with the symmetrised kernel
-/// W(|x_ij|, h̄), h̄ = (h_i + h_j)/2:
-///   ρ̇_i = Σ_j m_j v_ij·∇_i W_ij
-///   v̇_i = −Σ_j m_j (p_i/ρ_i² + p_j/ρ_j² + Π^M_ij) ∇_i W_ij
-///   ė_i = ½ Σ_j m_j (p_i/ρ_i² + p_j/ρ_j² + Π^M_ij) v_ij·∇_i W_ij
-/// with Π^M_ij = −Π_ij / ρ̄² (Π_ij of paper Eq. 7), so the two formulations share one
-/// viscosity. Pair terms are antisymmetric to the bit, so momentum is conserved to
-/// round-off and Σ m (e + v²/2) is conserved by the semi-discrete equations. Planar only.
-template <int D>
+/// The equations that follow from the SPH Lagrangian L = Σ m (v²/2 − e(ρ)) with
+/// ρ_i = η_i / r_i^α, η the density in the particles' own space (Monaghan 1992, ARA&A 30,
+/// §2.4, generalised to curvilinear coordinates as in Petschek & Libersky 1993, J. Comput.
+/// Phys. 109:76, and García-Senz et al. 2009, MNRAS 392:346), with ν_j = m_j/(2π)^[α=1]
+/// (4π)^[α=2] the mass per radian (per steradian), the symmetrised kernel W(|x_ij|, h̄) and
+/// P_ij = p_i/(ρ_i² r_i^α) + p_j/(ρ_j² r_j^α):
+///   ρ̇_i = (1/r_i^α) Σ_j ν_j v_ij·∇_i W_ij − α ρ_i v_r,i / r_i
+///   v̇_i = −Σ_j ν_j (P_ij + Q_ij) ∇_i W_ij + α p_i/(ρ_i r_i) ê_r
+///   ė_i = (p_i/ρ_i²) ρ̇_i + ½ Σ_j ν_j Q_ij v_ij·∇_i W_ij
+/// with the artificial viscosity Q_ij = Π^M_ij ½(r_i^−α + r_j^−α), Π^M_ij = −Π_ij/ρ̄² (Π_ij of
+/// paper Eq. 7, so both formulations share one viscosity). Pair terms are antisymmetric, so
+/// Σ m (e + v²/2) is conserved by the semi-discrete equations (and, in planar geometry,
+/// momentum to round-off); in planar geometry (α = 0, r^α = 1, ν = m) this is the standard
+/// form. Mirror particles across the axis use |r|.
+template <int D, int Alpha>
 inline std::size_t conservativeParticleRhs(Particles<D>& P, const CellList<D>& cells,
                                            const RhsOptions& opt, std::size_t i) {
   using Kernel = CubicSpline<D>;
+  static constexpr double kPerRadian = Alpha == 0 ? 1.0 : Alpha == 1 ? 1.0 / (2.0 * std::numbers::pi)
+                                                                     : 1.0 / (4.0 * std::numbers::pi);
+  auto radialWeight = [](double r) {  // r^−α
+    if constexpr (Alpha == 0) return 1.0;
+    const double a = std::fabs(r);
+    if constexpr (Alpha == 1) return 1.0 / a;
+    return 1.0 / (a * a);
+  };
   const Vec<D> xi = P.position(i);
   const Vec<D> vi = P.velocity(i);
   const double hi = P.h[i];
-  const double rhoi = P.rho[i], pOverRho2i = P.p[i] / (rhoi * rhoi), ci = P.c[i];
+  const double rhoi = P.rho[i], ci = P.c[i];
+  const double wi = radialWeight(xi[0]);
+  const double pTermI = P.p[i] / (rhoi * rhoi) * wi;
   const int mi = P.mat[i];
   const auto& visc = opt.viscosity;
+  const std::size_t nReal = P.nReal;
 
   Vec<D> acc{};
-  double drho = 0.0, de = 0.0, maxMu = 0.0, boundary = 0.0;
-  const std::size_t nReal = P.nReal;
+  double divTerm = 0.0;  // Σ ν_j v_ij·∇W_ij
+  double heat = 0.0;     // ½ Σ ν_j Q_ij v_ij·∇W_ij
+  double maxMu = 0.0, boundary = 0.0;
   std::size_t pairs = 0;
   cells.forEachCandidate(xi, [&](std::uint32_t j) {
     if (j == i) return;
@@ -50,33 +69,38 @@ inline std::size_t conservativeParticleRhs(Particles<D>& P, const CellList<D>& c
     const Vec<D> gradW = Kernel::gradFactor(std::sqrt(r2), hBar) * xij;
     const int mj = P.mat[j];
     const double rhoj = P.rho[j];
+    const double wj = radialWeight(P.x[0][j]);
     const double mu = viscosityMu(dot(vij, xij), r2, hBar, 0.5 * (visc.eta[mi] + visc.eta[mj]));
-    double piM = 0.0;
+    double q = 0.0;
     if (mu != 0.0) {
       const double rhoBar = 0.5 * (rhoi + rhoj);
-      piM = -viscosityPi(mu, rhoBar, 0.5 * (ci + P.c[j]), 0.5 * (visc.alpha[mi] + visc.alpha[mj]),
-                         0.5 * (visc.beta[mi] + visc.beta[mj])) /
-            (rhoBar * rhoBar);
+      q = -viscosityPi(mu, rhoBar, 0.5 * (ci + P.c[j]), 0.5 * (visc.alpha[mi] + visc.alpha[mj]),
+                       0.5 * (visc.beta[mi] + visc.beta[mj])) /
+          (rhoBar * rhoBar) * 0.5 * (wi + wj);
       maxMu = std::max(maxMu, std::fabs(mu));
     }
-    const double pair = pOverRho2i + P.p[j] / (rhoj * rhoj) + piM;
-    const double mj_ = P.m[j];
+    const double nuj = kPerRadian * P.m[j];
+    const double pair = pTermI + P.p[j] / (rhoj * rhoj) * wj + q;
     const double vDotGrad = dot(vij, gradW);
-    for (int k = 0; k < D; ++k) acc[k] -= mj_ * pair * gradW[k];
-    drho += mj_ * vDotGrad;
-    de += 0.5 * mj_ * pair * vDotGrad;
-    // d/dt of m_i(e_i + v_i²/2) from a mirror j: −½ m_i m_j P_ij (v_i + v_j)·∇W_ij.
-    if (j >= nReal) {
-      double vsum = 0.0;
-      for (int k = 0; k < D; ++k) vsum += (2.0 * vi[k] - vij[k]) * gradW[k];
-      boundary -= 0.5 * mj_ * pair * vsum;
-    }
+    for (int k = 0; k < D; ++k) acc[k] -= nuj * pair * gradW[k];
+    divTerm += nuj * vDotGrad;
+    heat += 0.5 * nuj * q * vDotGrad;
+    // What the mirror j does to m_i(e_i + v_i²/2): m_i ν_j [−pair v_i + (p_i/ρ_i² r_i^α + Q/2) v_ij]·∇W.
+    if (j >= nReal) boundary += nuj * (-pair * dot(vi, gradW) + (pTermI + 0.5 * q) * vDotGrad);
   });
+  double drho = wi * divTerm;  // (1/r^α) Σ ν v_ij·∇W
+  double hoopForce = 0.0;
+  if constexpr (Alpha > 0) {
+    const double r = xi[0];
+    drho -= Alpha * rhoi * vi[0] / r;
+    hoopForce = Alpha * P.p[i] / (rhoi * r);
+  }
   P.drho[i] = drho;
   for (int k = 0; k < D; ++k) P.a[k][i] = acc[k];
-  P.de[i] = de;
-  // ∇·v_i = −ρ̇_i/ρ_i in this form; ḣ = (h/d) ∇·v.
-  P.dh[i] = -hi / D * drho / rhoi;
+  P.a[0][i] += hoopForce;
+  P.de[i] = P.p[i] / (rhoi * rhoi) * drho + heat;
+  // In-plane ∇·v = −(1/η) Σ ν v_ij·∇W = −(r^−α/ρ) Σ ν v_ij·∇W; ḣ = (h/d) ∇·v.
+  P.dh[i] = -hi / D * wi * divTerm / rhoi;
   P.maxMu[i] = maxMu;
   P.boundaryPower[i] = P.m[i] * boundary;
   P.fallback[i] = 0;
@@ -84,13 +108,23 @@ inline std::size_t conservativeParticleRhs(Particles<D>& P, const CellList<D>& c
   return pairs;
 }
 
-template <int D>
+template <int D, int Alpha>
 RhsStats computeRhsConservative(Particles<D>& P, const CellList<D>& cells, const RhsOptions& opt) {
   std::size_t pairs = 0;
   const auto n = static_cast<long>(P.nReal);
 #pragma omp parallel for schedule(static) reduction(+ : pairs) if (n > kParallelThreshold)
-  for (long i = 0; i < n; ++i) pairs += conservativeParticleRhs(P, cells, opt, static_cast<std::size_t>(i));
+  for (long i = 0; i < n; ++i) pairs += conservativeParticleRhs<D, Alpha>(P, cells, opt, static_cast<std::size_t>(i));
   return RhsStats{pairs, 0};
+}
+
+/// Dispatch on the radial index once per call (resolved at set-up in the caller's hands).
+template <int D>
+RhsStats computeRhsConservative(Particles<D>& P, const CellList<D>& cells, const RhsOptions& opt) {
+  switch (opt.alpha) {
+    case 0: return computeRhsConservative<D, 0>(P, cells, opt);
+    case 1: return computeRhsConservative<D, 1>(P, cells, opt);
+    default: return computeRhsConservative<D, 2>(P, cells, opt);
+  }
 }
 
 }  // namespace undex

@@ -46,6 +46,20 @@ Particles<D> makeParticles(const CaseSpec& c, const std::vector<Eos>& eos, Admit
     double rho, p;
     std::array<double, D> v;
   };
+  // A region's velocity at x: uniform, or radial about its centre.
+  auto regionVelocity = [&](const RegionSpec& r, const double* x) {
+    std::array<double, D> v{};
+    if (!r.radialVelocity) {
+      for (int k = 0; k < D; ++k) v[k] = r.velocity.empty() ? 0.0 : r.velocity[k];
+      return v;
+    }
+    double d2 = 0.0;
+    for (int k = 0; k < D; ++k) d2 += (x[k] - r.center[k]) * (x[k] - r.center[k]);
+    const double d = std::sqrt(d2);
+    if (d > 0.0)
+      for (int k = 0; k < D; ++k) v[k] = *r.radialVelocity * (x[k] - r.center[k]) / d;
+    return v;
+  };
   std::vector<State> regionState;
   std::vector<int> regionMat;
   for (const auto& r : c.regions) {
@@ -55,7 +69,6 @@ Particles<D> makeParticles(const CaseSpec& c, const std::vector<Eos>& eos, Admit
     State s{};
     s.rho = r.density;
     s.p = r.pressure ? *r.pressure : pressure(eos[m], r.density, *r.energy);
-    for (int k = 0; k < D; ++k) s.v[k] = r.velocity.empty() ? 0.0 : r.velocity[k];
     regionState.push_back(s);
     regionMat.push_back(m);
   }
@@ -83,7 +96,8 @@ Particles<D> makeParticles(const CaseSpec& c, const std::vector<Eos>& eos, Admit
     for (std::size_t r = 0; r < c.regions.size(); ++r) {
       const double w = regionWeight(c.regions[r], c.geometry, x, D, c.regions[r].edgeSmoothing * c.particles.dx);
       if (w <= 0.0) continue;
-      const State& t = regionState[r];
+      State t = regionState[r];
+      t.v = regionVelocity(c.regions[r], x);
       if (!have) {
         s = t;
         have = true;

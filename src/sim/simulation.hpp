@@ -46,10 +46,6 @@ class Simulation {
     if (dimension(c.geometry.type) != D)
       throw std::logic_error("Simulation<D> built for a case of another dimension");
     alpha_ = radialIndex(c.geometry.type);
-    if (alpha_ > 0 && c.solver.formulation == Formulation::Conservative)
-      throw CaseError(c.source, 0, "solver.formulation",
-                      "the conservative formulation supports planar and Cartesian geometries only",
-                      "use formulation = \"mls\" for " + geometryName(c.geometry.type));
     for (const auto& m : c.materials) {
       eos_.push_back(m.eos);
       opt_.viscosity.alpha.push_back(m.viscosity.alpha);

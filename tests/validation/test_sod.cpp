@@ -42,7 +42,7 @@ Simulation<1> runSod1D(double dx, const char* formulation) {
 // conditions are not exact). The DESIGN's 1D prototype of the same equations measured
 // 0.008 (dx = 1/400) and 0.006 (1/800); the bounds allow 20 % above those for
 // differences in time stepping. Measured when written: MLS 8.07e-3 / 6.84e-3,
-// conservative 7.31e-3 / 6.17e-3.
+// conservative 7.24e-3 / 6.15e-3.
 constexpr double kL1Bound400 = 0.0096;
 constexpr double kL1Bound800 = 0.0082;
 

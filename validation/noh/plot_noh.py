@@ -1,0 +1,86 @@
+#!/usr/bin/python3
+"""Plot an undex Noh run (1D cylindrical/spherical, or 2D axisymmetric) against the exact solution.
+
+Exact (Noh 1987, J. Comput. Phys. 72:78): for γ = 5/3 the shock moves out at r_s = t/3;
+behind it ρ = ((γ+1)/(γ−1))^(α+1) = 4^(α+1), i.e. 16 (α = 1) and 64 (α = 2), v = 0, e = 1/2;
+ahead of it ρ = (1 + t/r)^α, v = −1, e = 0. Here α counts the converging directions:
+1 for a cylinder, 2 for a sphere.
+
+Usage: plot_noh.py RUNDIR [--alpha 1|2] [-o FILE]. Prints the L1 density error over
+r < 0.9 r_front (the particles that were initially within the domain's inner part).
+"""
+import argparse
+import csv
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def exact_density(r, t, alpha, gamma=5.0 / 3.0):
+    rs = t / 3.0
+    post = ((gamma + 1.0) / (gamma - 1.0)) ** (alpha + 1)
+    return np.where(r < rs, post, (1.0 + t / np.maximum(r, 1e-12)) ** alpha)
+
+
+def last_snapshot(run):
+    rows = list(csv.DictReader(open(run / "snapshots" / "index.csv")))
+    last = max(rows, key=lambda row: float(row["time"]))
+    data = np.genfromtxt(run / "snapshots" / last["file"], delimiter=",", names=True)
+    return float(last["time"]), data
+
+
+def radius(data, spherical_rz):
+    names = data.dtype.names
+    if "z" in names and spherical_rz:
+        return np.hypot(data["r"], data["z"])
+    return data["r"] if "r" in names else np.abs(data["x"])
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("run", type=Path)
+    ap.add_argument("--alpha", type=int, default=None, help="1 cylinder, 2 sphere (default: from summary.json)")
+    ap.add_argument("--spherical-rz", action="store_true", help="2D axisymmetric run of the spherical problem")
+    ap.add_argument("--rmax", type=float, default=0.4, help="plot and L1 over r < rmax")
+    ap.add_argument("-o", "--output", type=Path, default=None)
+    a = ap.parse_args()
+    alpha = a.alpha
+    if alpha is None:
+        import json
+
+        geom = json.load(open(a.run / "summary.json"))["geometry"]
+        alpha = 2 if geom == "spherical" or a.spherical_rz else 1
+    t, d = last_snapshot(a.run)
+    r = radius(d, a.spherical_rz)
+    sel = r < a.rmax
+    ex = exact_density(r[sel], t, alpha)
+    l1 = float(np.mean(np.abs(d["rho"][sel] - ex)))
+    l1_rel = l1 / float(np.mean(ex))
+    print(f"{a.run.name}: t = {t:g}, alpha = {alpha}, {sel.sum()} particles with r < {a.rmax}: "
+          f"L1(rho) = {l1:.4e} (relative {l1_rel:.3%})")
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
+    rr = np.linspace(1e-4, a.rmax, 800)
+    ax[0].plot(rr, exact_density(rr, t, alpha), "k-", lw=1.2, label="exact")
+    ax[0].plot(r[sel], d["rho"][sel], ".", ms=2.5, alpha=0.6, label="undex")
+    ax[0].set_xlabel("r" if not a.spherical_rz else "|x|")
+    ax[0].set_ylabel("density")
+    ax[0].legend()
+    vr = (d["vr"] if "vr" in d.dtype.names else d["vx"]) if not a.spherical_rz else (d["vr"] * d["r"] + d["vz"] * d["z"]) / np.maximum(r, 1e-12)
+    ax[1].plot(rr, np.where(rr < t / 3, 0.0, -1.0), "k-", lw=1.2, label="exact")
+    ax[1].plot(r[sel], vr[sel], ".", ms=2.5, alpha=0.6, label="undex")
+    ax[1].set_xlabel(ax[0].get_xlabel())
+    ax[1].set_ylabel("radial velocity")
+    fig.suptitle(f"Noh implosion, alpha = {alpha}, t = {t:g}: L1(rho) = {l1:.3e} ({l1_rel:.2%} of mean)")
+    fig.tight_layout()
+    out = a.output or a.run / "noh.png"
+    fig.savefig(out, dpi=110)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
