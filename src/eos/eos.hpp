@@ -7,12 +7,13 @@
 #include <variant>
 
 #include "eos/ideal_gas.hpp"
+#include "eos/mie_gruneisen.hpp"
 
 namespace undex {
 
 /// Every EOS model. Adding one: its header, this list, its name in the case reader,
 /// and its entry in the shared EOS consistency test.
-using Eos = std::variant<IdealGas>;
+using Eos = std::variant<IdealGas, MieGruneisen>;
 
 /// Smallest sound speed squared the solver accepts [m²/s²]; keeps dt finite in voids.
 inline constexpr double kSoundSpeed2Floor = 1e-12;

@@ -1,5 +1,6 @@
 #include "io/eos_reader.hpp"
 
+#include <limits>
 #include <optional>
 
 namespace undex {
@@ -46,6 +47,14 @@ const std::vector<EosReader>& eosReaders() {
   static const std::vector<EosReader> readers = {
       // p = (γ − 1) ρ e: a state needs p ≥ 0 and e ≥ 0.
       fromParams<IdealGas>({{"gamma", &IdealGas::gamma, Range::above(1.0)}}, 0.0, 0.0),
+      // Defaults: the paper's water. Γ > 0 because a region given by pressure is set up
+      // through e = (p − f(ρ))/(Γρ0). Tension and any energy are valid states.
+      fromParams<MieGruneisen>(
+          {{"rho0", &MieGruneisen::rho0, Range::above(0.0), MieGruneisen{}.rho0},
+           {"c0", &MieGruneisen::c0, Range::above(0.0), MieGruneisen{}.c0},
+           {"s", &MieGruneisen::s, Range::atLeast(0.0), MieGruneisen{}.s},
+           {"gamma", &MieGruneisen::gamma, Range::above(0.0), MieGruneisen{}.gamma}},
+          -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()),
   };
   return readers;
 }

@@ -43,6 +43,13 @@ std::vector<double> withZero(std::vector<double> v) {
   return v;
 }
 
+/// Specific energies for the Mie–Grüneisen cases [J/kg]: a negative one, 0, then up to 2e6.
+std::vector<double> mieGruneisenEnergies() {
+  std::vector<double> e = withZero(geometric(1e2, 2e6, 8));
+  e.insert(e.begin(), -1e4);
+  return e;
+}
+
 const std::vector<EosCase>& eosCases() {
   static const std::vector<EosCase> cases{
       // γ = 1.4, ρ = 1, e = 2.5: p = 0.4 · 2.5 = 1, c² = γ p/ρ = 1.4.
@@ -53,6 +60,26 @@ const std::vector<EosCase>& eosCases() {
       {"IdealGas_gamma5_3", IdealGas{5.0 / 3.0}, geometric(1e-3, 1e4, 8),
        withZero(geometric(1e-2, 1e8, 11)), 1e5, true,
        ReferenceState{2.0, 3.0, 4.0, std::sqrt(10.0 / 3.0)}},
+      // The paper's water. ρ = 1250, e = 1e5: η = 0.2, 1 − sη = 0.642, (1 − sη)² = 0.412164,
+      // 1 − Γη/2 = 0.835; f = 2.2201e9 · 0.2 · 0.835 / 0.412164 = 8.99536834852146e8,
+      // p = f + Γρ0e = f + 1.65e8 = 1.06453683485215e9 Pa;
+      // f' = 2.2201e9 · (1 + 0.14 · 0.2) / 0.642³ = 2.2201e9 · 1.028 / 0.264609288
+      //    = 8.62502906549524e9; c² = (1000/1250²)(f' + Γp) = 6.4e-4 · 1.03815148536362e10
+      //    = 6.64416949952082e6, c = 2577.62865818970 m/s.
+      // ρ from 0.8 ρ0 (tension, −5.6e8 Pa at e = 0) to 1.6 ρ0 (5.3 GPa); e up to 2e6 J/kg
+      // (u_p = 2 km/s behind a shock), and a slightly negative e. ρ0 itself is left out:
+      // ∂²p/∂ρ² jumps there, so a central difference straddling it is only O(δρ) accurate
+      // (the seam has its own test in test_mie_gruneisen.cpp).
+      {"MieGruneisen_water", MieGruneisen{}, geometric(800.0, 1600.0, 9),
+       mieGruneisenEnergies(), 1e5, false,
+       ReferenceState{1250.0, 1e5, 1.0645368348521462e9, std::sqrt(6.644169499520818e6)}},
+      // s = 0 (U_s = c0 for every u_p). ρ = 1250, e = 0: η = 0.2,
+      // p = 2.2201e9 · 0.2 · (1 − 0.165) = 2.2201e9 · 0.167 = 3.707567e8 Pa;
+      // f' = 2.2201e9 · (1 − 1.65 · 0.2) = 1.487467e9;
+      // c² = 6.4e-4 · (1.487467e9 + 1.65 · 3.707567e8) = 6.4e-4 · 2.099215555e9 = 1343497.9552.
+      {"MieGruneisen_s0", MieGruneisen{1000.0, 1490.0, 0.0, 1.65}, geometric(800.0, 1600.0, 9),
+       mieGruneisenEnergies(), 1e5, false,
+       ReferenceState{1250.0, 0.0, 3.707567e8, std::sqrt(1343497.9552)}},
   };
   return cases;
 }
@@ -91,11 +118,14 @@ TEST_P(EosConsistency, OverStateGrid) {
       const double scale = std::max(std::fabs(dpdrho) + std::fabs(p / (rho * rho) * dpde), kSoundSpeed2Floor);
       EXPECT_NEAR(c * c, std::max(c2fd, kSoundSpeed2Floor), 1e-6 * scale);
 
-      // e(ρ, p(ρ, e)) = e: an inversion of a closed form, a few ulps (exact at e = 0, so a
-      // model whose inverse is not exact there should leave 0 out of its energy list).
+      // e(ρ, p(ρ, e)) = e: an inversion of a closed form, a few ulps (exact at e = 0 for a
+      // model with p ∝ e, so a model whose inverse is not exact there should leave 0 out of
+      // its energy list). Inverting cannot beat the rounding of p itself, ε|p|, carried
+      // back through ∂p/∂e: |p|/|∂p/∂e| = e for the ideal gas, but for Mie–Grüneisen it is
+      // f(ρ)/(Γρ0) ≫ e when Γρ0e ≪ f(ρ) (e = 400 J/kg at 1.6 ρ0 loses 6e-13 relative).
       const double eBack = energyFromPressure(eos, rho, p);
       ASSERT_TRUE(std::isfinite(eBack));
-      EXPECT_NEAR(eBack, e, 1e-12 * std::fabs(e));
+      EXPECT_NEAR(eBack, e, 1e-12 * (std::fabs(e) + std::fabs(p) / std::fabs(dpde)));
 
       if (tc.nonNegativePressure && e >= 0.0) {
         EXPECT_GE(p, 0.0);

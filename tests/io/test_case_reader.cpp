@@ -404,6 +404,72 @@ TEST(CaseReader, RoundTripKeepsAwkwardNumbersExactly) {
   EXPECT_EQ(b.regions[1].density, 1e-300);
 }
 
+TEST(CaseReader, MieGruneisenWaterReadsDefaultsChecksAndRoundTrips) {
+  const std::string text = R"(name = "water"
+[geometry]
+type = "planar"
+min = [0.0]
+max = [0.1]
+[time]
+end = 1e-5
+[particles]
+dx = 0.001
+[materials.water]
+eos = "mie-gruneisen"
+c0 = 1500.0
+[[regions]]
+material = "water"
+min = [0.0]
+max = [0.05]
+density = 990.0
+pressure = -2e7
+[[regions]]
+material = "water"
+min = [0.05]
+max = [0.1]
+density = 1000.0
+energy = -100.0
+)";
+  const CaseSpec a = readCaseText(text, "water.toml");
+  ASSERT_EQ(a.materials.size(), 1u);
+  ASSERT_TRUE(std::holds_alternative<MieGruneisen>(a.materials[0].eos));
+  const auto& water = std::get<MieGruneisen>(a.materials[0].eos);
+  EXPECT_EQ(water.c0, 1500.0);
+  EXPECT_EQ(water.rho0, 1000.0);  // defaults: the paper's water
+  EXPECT_EQ(water.s, 1.79);
+  EXPECT_EQ(water.gamma, 1.65);
+  // Tension and a negative energy are valid starting states.
+  EXPECT_EQ(a.regions[0].pressure, -2e7);
+  EXPECT_EQ(a.regions[1].energy, -100.0);
+
+  // `eos = "mie-gruneisen"` alone is the paper's water.
+  const CaseSpec d = readCaseText(replaced(text, "c0 = 1500.0\n", ""), "water.toml");
+  const auto& paper = std::get<MieGruneisen>(d.materials[0].eos);
+  EXPECT_EQ(paper.c0, 1490.0);
+  EXPECT_EQ(paper.rho0, 1000.0);
+
+  const std::string bad = replaced(text, "c0 = 1500.0", "c0 = -1");
+  const CaseError e = errorOf(bad);
+  EXPECT_EQ(e.key(), "materials.water.c0");
+  EXPECT_EQ(e.line(), lineAt(bad, "c0 = -1"));
+  EXPECT_TRUE(contains(e.what(), "greater than 0")) << e.what();
+
+  const std::string resolved = resolvedCaseToml(a);
+  EXPECT_TRUE(contains(resolved, "eos = 'mie-gruneisen'") ||
+              contains(resolved, "eos = \"mie-gruneisen\""))
+      << resolved;
+  const CaseSpec b = readCaseText(resolved, "resolved.toml");
+  ASSERT_TRUE(std::holds_alternative<MieGruneisen>(b.materials[0].eos));
+  const auto& back = std::get<MieGruneisen>(b.materials[0].eos);
+  EXPECT_EQ(back.rho0, water.rho0);
+  EXPECT_EQ(back.c0, water.c0);
+  EXPECT_EQ(back.s, water.s);
+  EXPECT_EQ(back.gamma, water.gamma);
+  EXPECT_EQ(b.regions[0].pressure, a.regions[0].pressure);
+  EXPECT_EQ(b.regions[1].energy, a.regions[1].energy);
+  EXPECT_EQ(resolvedCaseToml(b), replaced(resolved, "(from water.toml)", "(from resolved.toml)"));
+}
+
 TEST(Geometry, DimensionsRadialIndexAndAxisNames) {
   EXPECT_EQ(dimension(GeometryType::Spherical), 1);
   EXPECT_EQ(dimension(GeometryType::Axisymmetric), 2);
