@@ -52,3 +52,35 @@ cp "$out/sod_conservative_800/sod.png" validation/sod/sod_conservative_800.png
 } >> "$results.tmp"
 mv "$results.tmp" "$results"
 cat "$results"
+
+echo "== Noh implosion (validation/noh)"
+for g in cylindrical spherical; do
+  for f in mls conservative; do
+    dir=$out/noh_${g}_$f
+    "$undex" run cases/noh_$g.toml -o "$dir" --quiet --threads 2 --set solver.formulation=$f >/dev/null
+    $py validation/noh/plot_noh.py "$dir" -o "validation/noh/noh_${g}_$f.png"
+  done
+done
+dir=$out/noh_cylinder_rz
+"$undex" run cases/noh_cylinder_rz.toml -o "$dir" --quiet --threads 2 >/dev/null
+$py validation/noh/plot_noh.py "$dir" --alpha 1 -o validation/noh/noh_cylinder_rz_mls.png
+dir=$out/noh_axisymmetric
+"$undex" run cases/noh_axisymmetric.toml -o "$dir" --quiet --threads 2 --set particles.dx=0.02 \
+  --set solver.formulation=mls >/dev/null || true
+$py validation/noh/plot_noh.py "$dir" --spherical-rz -o validation/noh/noh_sphere_rz_mls.png || true
+
+echo "== Planar water shock (validation/water_shock)"
+for up in 200 500 1000; do
+  for f in mls conservative; do
+    dir=$out/water_shock_${up}_$f
+    "$undex" run cases/water_shock.toml -o "$dir" --quiet --threads 2 \
+      --set boundaries.xmin.velocity=$up --set solver.formulation=$f >/dev/null
+  done
+done
+$py validation/water_shock/plot_water_shock.py $out/water_shock_{200,500,1000}_mls $out/water_shock_{200,500,1000}_conservative \
+  -o validation/water_shock/water_shock.png
+
+echo "== Piston problem, paper Figs. 1-2 (validation/piston)"
+"$undex" run cases/piston_cylindrical.toml -o $out/piston_cylindrical --quiet --threads 2 >/dev/null
+"$undex" run cases/piston_cartesian.toml -o $out/piston_cartesian --quiet --threads 2 >/dev/null
+$py validation/piston/plot_piston.py $out/piston_cylindrical $out/piston_cartesian -o validation/piston/piston

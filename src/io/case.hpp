@@ -54,9 +54,17 @@ struct OutputSpec {
   double progressSeconds = 2.0;  ///< wall seconds between progress lines
 };
 
+enum class LatticeKind {
+  Cartesian,  ///< a regular grid aligned with the axes, dx/2 from every face
+  Polar,      ///< 2D Cartesian only: rings of spacing dx about `center`, dx along each ring
+};
+
 struct ParticlesSpec {
   double dx = 0.0;          ///< initial spacing [m], required
   double hFactor = 1.6;     ///< h0 = hFactor · dx (DESIGN §2)
+  LatticeKind lattice = LatticeKind::Cartesian;
+  std::vector<double> center;  ///< polar lattice centre [m]; rings start at `innerRadius`
+  double innerRadius = 0.0;    ///< polar lattice: radius of the first ring's inner edge [m]
 };
 
 enum class Formulation {

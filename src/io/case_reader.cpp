@@ -112,7 +112,7 @@ OutputSpec readOutput(const TableReader& root, const TimeSpec& time) {
 
 ParticlesSpec readParticles(const TableReader& root, const GeometrySpec& geometry) {
   const TableReader p = root.requireTable("particles");
-  p.allowOnly({"dx", "h_factor"});
+  p.allowOnly({"dx", "h_factor", "lattice", "center", "inner_radius"});
   ParticlesSpec spec;
   spec.dx = p.requireNumber("dx", Range::above(0.0));
   const auto axes = axisNames(geometry.type);
@@ -129,6 +129,17 @@ ParticlesSpec readParticles(const TableReader& root, const GeometrySpec& geometr
                              formatNumber(extent), axes[narrowest], formatNumber(spec.dx)));
   }
   spec.hFactor = p.number("h_factor", spec.hFactor, Range::between(1.0, true, 4.0, true));
+  const std::string lattice = p.choice("lattice", {"cartesian", "polar"}, "cartesian");
+  if (lattice == "polar") {
+    if (geometry.type != GeometryType::Cartesian2D)
+      p.fail("lattice", "a polar lattice exists for cartesian-2d geometry only, got " + geometryName(geometry.type));
+    spec.lattice = LatticeKind::Polar;
+    spec.center = p.numbers("center", std::vector<double>(2, 0.0), 2, perAxis(geometry.type));
+    spec.innerRadius = p.number("inner_radius", 0.0, Range::atLeast(0.0));
+  } else {
+    if (p.has("center")) p.fail("center", "center only goes with lattice = \"polar\"");
+    if (p.has("inner_radius")) p.fail("inner_radius", "inner_radius only goes with lattice = \"polar\"");
+  }
   return spec;
 }
 

@@ -110,6 +110,11 @@ std::string resolvedCaseToml(const CaseSpec& c) {
   toml::table particles;
   particles.insert("dx", c.particles.dx);
   particles.insert("h_factor", c.particles.hFactor);
+  if (c.particles.lattice == LatticeKind::Polar) {
+    particles.insert("lattice", "polar");
+    particles.insert("center", toArray(c.particles.center));
+    particles.insert("inner_radius", c.particles.innerRadius);
+  }
   root.insert("particles", std::move(particles));
 
   toml::table solver;

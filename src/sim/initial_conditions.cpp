@@ -28,6 +28,49 @@ double latticeVolume(const std::vector<double>& spacing, int alpha, double r) {
   return v;
 }
 
+std::vector<LatticeSite> latticeSites(const CaseSpec& c) {
+  const int dim = dimension(c.geometry.type);
+  const int alpha = radialIndex(c.geometry.type);
+  std::vector<LatticeSite> sites;
+  if (c.particles.lattice == LatticeKind::Polar) {
+    const double dx = c.particles.dx, x0 = c.particles.center[0], y0 = c.particles.center[1];
+    const auto& lo = c.geometry.min;
+    const auto& hi = c.geometry.max;
+    double rMax = 0.0;  // farthest corner of the domain from the centre
+    for (const double cx : {lo[0], hi[0]})
+      for (const double cy : {lo[1], hi[1]}) rMax = std::max(rMax, std::hypot(cx - x0, cy - y0));
+    for (long k = 0;; ++k) {
+      const double r = c.particles.innerRadius + (static_cast<double>(k) + 0.5) * dx;
+      if (r - 0.5 * dx > rMax) break;
+      const long n = 4 * std::max(1L, std::lround(2.0 * std::numbers::pi * r / (4.0 * dx)));
+      const double arc = 2.0 * std::numbers::pi * r / static_cast<double>(n);
+      for (long j = 0; j < n; ++j) {
+        const double th = (static_cast<double>(j) + 0.5) * 2.0 * std::numbers::pi / static_cast<double>(n);
+        const double x = x0 + r * std::cos(th), y = y0 + r * std::sin(th);
+        if (x < lo[0] || x > hi[0] || y < lo[1] || y > hi[1]) continue;
+        sites.push_back({{x, y, 0.0}, dx * arc});
+      }
+    }
+    return sites;
+  }
+  const Lattice lat = makeLattice(c);
+  std::size_t total = 1;
+  for (int k = 0; k < dim; ++k) total *= static_cast<std::size_t>(lat.count[k]);
+  sites.reserve(total);
+  for (std::size_t lin = 0; lin < total; ++lin) {
+    std::size_t rem = lin;
+    LatticeSite site;
+    for (int k = 0; k < dim; ++k) {
+      const auto idx = static_cast<double>(rem % static_cast<std::size_t>(lat.count[k]));
+      rem /= static_cast<std::size_t>(lat.count[k]);
+      site.x[k] = c.geometry.min[k] + (idx + 0.5) * lat.spacing[k];
+    }
+    site.volume = latticeVolume(lat.spacing, alpha, site.x[0]);
+    sites.push_back(site);
+  }
+  return sites;
+}
+
 bool regionContains(const RegionSpec& r, const double* x, int dim) {
   for (int k = 0; k < dim; ++k)
     if (x[k] < r.boxMin[k] || x[k] > r.boxMax[k]) return false;

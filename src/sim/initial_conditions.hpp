@@ -26,6 +26,19 @@ Lattice makeLattice(const CaseSpec& c);
 /// times 2πr for α = 1 (a ring) or the exact shell volume for α = 2.
 double latticeVolume(const std::vector<double>& spacing, int alpha, double r);
 
+/// A site of the initial lattice and the volume it stands for (true volume: rings and
+/// shells included).
+struct LatticeSite {
+  std::array<double, 3> x{};
+  double volume = 0.0;
+};
+
+/// Every site of the case's lattice inside the domain. Cartesian: the regular grid.
+/// Polar (2D): rings r_k = inner_radius + (k + ½) dx about the centre, each with a
+/// multiple of 4 sites (so the lattice is symmetric about both axes through the centre),
+/// 2π r_k / n_k ≈ dx apart; volume dx · 2π r_k / n_k.
+std::vector<LatticeSite> latticeSites(const CaseSpec& c);
+
 /// Smooth indicator of a region at point x (DESIGN §2: a tanh edge of the given width
 /// removes the MLS instability at a sharp initial jump). Faces on the domain boundary are sharp.
 double regionWeight(const RegionSpec& r, const GeometrySpec& g, const double* x, int dim, double width);
@@ -37,10 +50,7 @@ bool regionContains(const RegionSpec& r, const double* x, int dim);
 /// `admit(x)` may refuse a lattice point (e.g. one inside a piston).
 template <int D, class Admit>
 Particles<D> makeParticles(const CaseSpec& c, const std::vector<Eos>& eos, Admit&& admit) {
-  const Lattice lat = makeLattice(c);
-  const int alpha = radialIndex(c.geometry.type);
-  std::size_t total = 1;
-  for (int k = 0; k < D; ++k) total *= static_cast<std::size_t>(lat.count[k]);
+  const std::vector<LatticeSite> sites = latticeSites(c);
 
   struct State {
     double rho, p;
@@ -75,15 +85,9 @@ Particles<D> makeParticles(const CaseSpec& c, const std::vector<Eos>& eos, Admit
 
   Particles<D> P;
   P.resizeState(0);
-  std::array<long, D> idx{};
-  for (std::size_t lin = 0; lin < total; ++lin) {
-    std::size_t rem = lin;
+  for (const LatticeSite& site : sites) {
     double x[D];
-    for (int k = 0; k < D; ++k) {
-      idx[k] = static_cast<long>(rem % static_cast<std::size_t>(lat.count[k]));
-      rem /= static_cast<std::size_t>(lat.count[k]);
-      x[k] = c.geometry.min[k] + (static_cast<double>(idx[k]) + 0.5) * lat.spacing[k];
-    }
+    for (int k = 0; k < D; ++k) x[k] = site.x[k];
     Vec<D> xv;
     for (int k = 0; k < D; ++k) xv[k] = x[k];
     if (!admit(xv)) continue;
@@ -115,7 +119,7 @@ Particles<D> makeParticles(const CaseSpec& c, const std::vector<Eos>& eos, Admit
     }
     P.rho[i] = s.rho;
     P.e[i] = energyFromPressure(eos[mat], s.rho, s.p);
-    P.m[i] = s.rho * latticeVolume(lat.spacing, alpha, x[0]);
+    P.m[i] = s.rho * site.volume;
     P.h[i] = c.particles.hFactor * c.particles.dx;
     P.mat[i] = mat;
     P.id[i] = static_cast<std::int64_t>(i);
