@@ -7,13 +7,14 @@
 #include <variant>
 
 #include "eos/ideal_gas.hpp"
+#include "eos/jwl.hpp"
 #include "eos/mie_gruneisen.hpp"
 
 namespace undex {
 
 /// Every EOS model. Adding one: its header, this list, its name in the case reader,
 /// and its entry in the shared EOS consistency test.
-using Eos = std::variant<IdealGas, MieGruneisen>;
+using Eos = std::variant<IdealGas, MieGruneisen, Jwl>;
 
 /// Smallest sound speed squared the solver accepts [m²/s²]; keeps dt finite in voids.
 inline constexpr double kSoundSpeed2Floor = 1e-12;

@@ -55,6 +55,20 @@ const std::vector<EosReader>& eosReaders() {
            {"s", &MieGruneisen::s, Range::atLeast(0.0), MieGruneisen{}.s},
            {"gamma", &MieGruneisen::gamma, Range::above(0.0), MieGruneisen{}.gamma}},
           -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()),
+      // Detonation products: every constant is required (no explosive is a sensible default).
+      // ρ0, R1, R2 > 0 (V = ρ0/ρ and ω/(R V) divide by them); ω > 0 because a region given
+      // by pressure is set up through e = (p − f(V))/(ωρ); A, B ≥ 0 (zero drops a term,
+      // A = B = 0 is the γ-law gas γ = 1 + ω); e0 ≥ 0 (an inert products gas has none).
+      // A region of products may start at any p ≥ 0; its energy has no bound, since the
+      // JWL energy reference is arbitrary (p = 0 at ρ0 needs e = −f(1)/(ωρ0) < 0).
+      fromParams<Jwl>({{"rho0", &Jwl::rho0, Range::above(0.0)},
+                       {"A", &Jwl::A, Range::atLeast(0.0)},
+                       {"B", &Jwl::B, Range::atLeast(0.0)},
+                       {"R1", &Jwl::R1, Range::above(0.0)},
+                       {"R2", &Jwl::R2, Range::above(0.0)},
+                       {"omega", &Jwl::omega, Range::above(0.0)},
+                       {"e0", &Jwl::e0, Range::atLeast(0.0)}},
+                      0.0, -std::numeric_limits<double>::infinity()),
   };
   return readers;
 }

@@ -80,6 +80,22 @@ const std::vector<EosCase>& eosCases() {
       {"MieGruneisen_s0", MieGruneisen{1000.0, 1490.0, 0.0, 1.65}, geometric(800.0, 1600.0, 9),
        mieGruneisenEnergies(), 1e5, false,
        ReferenceState{1250.0, 0.0, 3.707567e8, std::sqrt(1343497.9552)}},
+      // JWL detonation products, from the C-J state (V ≈ 0.73) out to V = 20 (ρ/ρ0 from 0.05
+      // to 1.6), e from 0.1 e0 to 2 e0. p ≥ 0 for e ≥ 0 on this grid: the cold curve f(V)
+      // is negative only for V < ω/R1 ≈ 0.07. Reference states (hand arithmetic in
+      // test_jwl.cpp, HandComputedStates): TNT at ρ0, e0 = 7e9/1630:
+      //   p = A(1 − ω/R1)e^(−R1) + B(1 − ω/R2)e^(−R2) + ωρ0e0
+      //     = 5.4287332257434e9 + 8.549622741137e8 + 2.1e9 = 8.383695499857087e9 Pa,
+      //   c² = (1/ρ0)[A e^(−R1)(R1 − ω(1+ω)/R1) + B e^(−R2)(R2 − ω(1+ω)/R2)] + ω(1+ω)e0
+      //      = 16649662.301287088;
+      // SEP at ρ0, e0 = 2.16e6: p = 4.630034102000564e9 + 6.118570865563429e8 + 7.92288e8
+      //   = 6.034179188556907e9 Pa, c² = 17131624.074772702.
+      {"Jwl_TNT", Jwl::tnt(), geometric(0.05 * 1630.0, 1.6 * 1630.0, 9),
+       geometric(0.1 * Jwl::tnt().e0, 2.0 * Jwl::tnt().e0, 6), Jwl::tnt().e0, true,
+       ReferenceState{1630.0, 7.0e9 / 1630.0, 8.383695499857087e9, std::sqrt(16649662.301287088)}},
+      {"Jwl_SEP", Jwl::sep(), geometric(0.05 * 1310.0, 1.6 * 1310.0, 9),
+       geometric(0.1 * 2.16e6, 2.0 * 2.16e6, 6), 2.16e6, true,
+       ReferenceState{1310.0, 2.16e6, 6.034179188556907e9, std::sqrt(17131624.074772702)}},
   };
   return cases;
 }
