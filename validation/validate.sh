@@ -54,6 +54,7 @@ mv "$results.tmp" "$results"
 cat "$results"
 
 echo "== Noh implosion (validation/noh)"
+{
 for g in cylindrical spherical; do
   for f in mls conservative; do
     dir=$out/noh_${g}_$f
@@ -68,6 +69,7 @@ dir=$out/noh_axisymmetric
 "$undex" run cases/noh_axisymmetric.toml -o "$dir" --quiet --threads 2 --set particles.dx=0.02 \
   --set solver.formulation=mls >/dev/null || true
 $py validation/noh/plot_noh.py "$dir" --spherical-rz -o validation/noh/noh_sphere_rz_mls.png || true
+} | tee validation/noh/results.txt
 
 echo "== Planar water shock (validation/water_shock)"
 for up in 200 500 1000; do
@@ -78,9 +80,10 @@ for up in 200 500 1000; do
   done
 done
 $py validation/water_shock/plot_water_shock.py $out/water_shock_{200,500,1000}_mls $out/water_shock_{200,500,1000}_conservative \
-  -o validation/water_shock/water_shock.png
+  -o validation/water_shock/water_shock.png | tee validation/water_shock/results.txt
 
 echo "== Piston problem, paper Figs. 1-2 (validation/piston)"
 "$undex" run cases/piston_cylindrical.toml -o $out/piston_cylindrical --quiet --threads 2 >/dev/null
 "$undex" run cases/piston_cartesian.toml -o $out/piston_cartesian --quiet --threads 2 >/dev/null
-$py validation/piston/plot_piston.py $out/piston_cylindrical $out/piston_cartesian -o validation/piston/piston
+$py validation/piston/plot_piston.py $out/piston_cylindrical $out/piston_cartesian -o validation/piston/piston \
+  | tee validation/piston/results.txt
