@@ -27,6 +27,8 @@ struct Particles {
   std::vector<double> c;    ///< sound speed [m/s], from the EOS
   std::vector<std::int32_t> mat;  ///< material index
   std::vector<std::int64_t> id;   ///< initial index, kept through re-sorting (−1 for mirrors)
+  std::vector<double> burn;       ///< burn fraction F ∈ [0, 1] (1 for inert materials)
+  std::vector<double> tLight;     ///< lighting time [s] (∞ for inert materials)
 
   // Time derivatives (real only).
   std::array<std::vector<double>, D> a;
@@ -64,6 +66,8 @@ struct Particles {
     c.resize(n);
     mat.resize(n);
     id.resize(n);
+    burn.resize(n, 1.0);
+    tLight.resize(n, 0.0);
   }
   /// Resize the per-real-particle arrays to nReal.
   void resizeDerivatives() {
@@ -89,6 +93,8 @@ struct Particles {
     c[to] = c[from];
     mat[to] = mat[from];
     id[to] = -1;
+    burn[to] = burn[from];
+    tLight[to] = tLight[from];
   }
 };
 

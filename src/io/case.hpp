@@ -85,10 +85,35 @@ struct ViscositySpec {
   double eta = 0.01;
 };
 
+/// Where and when the detonation starts: a point, a plane or a line (DESIGN §2).
+struct InitiatorSpec {
+  enum class Kind { Point, Plane, Line } kind = Kind::Point;
+  std::vector<double> point;      ///< a point of the initiator [m]
+  std::vector<double> direction;  ///< plane: its normal; line: its direction (unit after reading)
+  double time = 0.0;              ///< when it fires [s]
+};
+
+enum class BurnModel {
+  Programmed,  ///< F1 = (t − t_l) D / (k h)
+  Volume,      ///< F2 = (1 − V)/(1 − V_CJ), V = ρ0/ρ (C-J volume burn)
+  Max,         ///< F = max(F1, F2), the default
+};
+
+/// A detonating explosive (JWL products): lighting times t_l = t_fire + distance/D from
+/// the nearest initiator, burn fraction F ∈ [0, 1] never decreasing, p = F p_JWL.
+struct DetonationSpec {
+  BurnModel model = BurnModel::Max;
+  std::optional<double> velocity;    ///< D [m/s] as typed; otherwise the computed C-J D
+  std::optional<double> cjPressure;  ///< P_CJ [Pa] as typed, checked against the computed one
+  double width = 1.0;                ///< k: the programmed burn spreads over k·h
+  std::vector<InitiatorSpec> initiators;
+};
+
 struct MaterialSpec {
   std::string name;
   Eos eos;
   ViscositySpec viscosity;
+  std::optional<DetonationSpec> detonation;  ///< JWL materials only
 };
 
 /// An axis-aligned box filled with one material in one state. Later regions overwrite

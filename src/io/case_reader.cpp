@@ -166,7 +166,57 @@ ViscositySpec readViscosity(const TableReader& material) {
   return spec;
 }
 
-std::vector<MaterialSpec> readMaterials(const TableReader& root, const ReadContext& ctx) {
+DetonationSpec readDetonation(const TableReader& d, const GeometrySpec& geometry) {
+  d.allowOnly({"model", "velocity", "cj_pressure", "width", "initiators"});
+  DetonationSpec spec;
+  const std::string model = d.choice("model", {"max", "programmed", "volume"}, "max");
+  spec.model = model == "programmed" ? BurnModel::Programmed : model == "volume" ? BurnModel::Volume : BurnModel::Max;
+  spec.velocity = d.optionalNumber("velocity", Range::above(0.0));
+  spec.cjPressure = d.optionalNumber("cj_pressure", Range::above(0.0));
+  spec.width = d.number("width", spec.width, Range::above(0.0));
+  const toml::node* node = d.find("initiators");
+  const bool needsInitiator = spec.model != BurnModel::Volume;
+  if (!node) {
+    if (needsInitiator)
+      d.fail("initiators", "missing: a detonation needs at least one [[...detonation.initiators]] (point, plane or line)");
+    return spec;
+  }
+  const toml::array* arr = node->as_array();
+  if (!arr) d.fail("initiators", "expected an array of tables ([[...initiators]]), got " + describeNode(*node));
+  const auto dim = geometry.min.size();
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    const toml::node& el = *arr->get(i);
+    if (!el.is_table()) d.failElement("initiators", i, "expected a table, got " + describeNode(el));
+    const TableReader t(*el.as_table(), elementPath(d.keyPath("initiators"), i), d.context());
+    t.allowOnly({"type", "point", "normal", "direction", "time"});
+    InitiatorSpec init;
+    const std::string type = t.choice("type", {"point", "plane", "line"}, "point");
+    init.kind = type == "plane" ? InitiatorSpec::Kind::Plane
+                : type == "line" ? InitiatorSpec::Kind::Line
+                                 : InitiatorSpec::Kind::Point;
+    init.point = t.requireNumbers("point", dim, perAxis(geometry.type));
+    init.time = t.number("time", 0.0);
+    const char* dirKey = init.kind == InitiatorSpec::Kind::Plane ? "normal" : "direction";
+    const char* otherKey = init.kind == InitiatorSpec::Kind::Plane ? "direction" : "normal";
+    if (t.has(otherKey)) t.fail(otherKey, fmt::format("not for an initiator of type '{}'", type));
+    if (init.kind != InitiatorSpec::Kind::Point) {
+      init.direction = t.requireNumbers(dirKey, dim, perAxis(geometry.type));
+      double n2 = 0.0;
+      for (const double v : init.direction) n2 += v * v;
+      if (!(n2 > 0.0)) t.fail(dirKey, "must not be the zero vector");
+      for (double& v : init.direction) v /= std::sqrt(n2);
+    } else if (t.has("normal") || t.has("direction")) {
+      t.fail(t.has("normal") ? "normal" : "direction", "a point initiator has no direction");
+    }
+    spec.initiators.push_back(init);
+  }
+  if (needsInitiator && spec.initiators.empty())
+    d.fail("initiators", "at least one initiator is needed for the programmed burn");
+  return spec;
+}
+
+std::vector<MaterialSpec> readMaterials(const TableReader& root, const ReadContext& ctx,
+                                        const GeometrySpec& geometry) {
   const TableReader mats = root.requireTable("materials");
   if (mats.table().empty()) {
     ctx.fail(mats.line(), mats.path(), "at least one material is required ([materials.NAME])");
@@ -179,7 +229,7 @@ std::vector<MaterialSpec> readMaterials(const TableReader& root, const ReadConte
                           "] holding eos and its parameters, got " + describeNode(node));
     }
     const TableReader m(*node.as_table(), mats.keyPath(name), ctx);
-    std::vector<std::string> allowed = {"eos", "viscosity"};
+    std::vector<std::string> allowed = {"eos", "viscosity", "detonation"};
     if (!m.has("eos")) {
       // Catch a misspelt "eos" before reporting it missing.
       for (const auto& r : eosReaders())
@@ -192,10 +242,16 @@ std::vector<MaterialSpec> readMaterials(const TableReader& root, const ReadConte
       m.fail("eos", "unknown equation of state '" + eos + "' (known: " + join(eosNames()) + ")",
              suggestion(eos, eosNames()));
     }
-    allowed.resize(2);
+    allowed.resize(3);
     allowed.insert(allowed.end(), reader->keys.begin(), reader->keys.end());
     m.allowOnly(allowed, "for eos = \"" + eos + "\"");
-    materials.push_back({name, reader->read(m), readViscosity(m)});
+    MaterialSpec mat{name, reader->read(m), readViscosity(m), std::nullopt};
+    if (const auto d = m.optionalTable("detonation")) {
+      if (!std::holds_alternative<Jwl>(mat.eos))
+        m.fail("detonation", "only a material with eos = \"jwl\" can detonate, got eos = \"" + eos + "\"");
+      mat.detonation = readDetonation(*d, geometry);
+    }
+    materials.push_back(std::move(mat));
   }
   return materials;
 }
@@ -254,6 +310,14 @@ RegionSpec readRegion(const TableReader& r, const GeometrySpec& geometry,
     r.fail("energy", fmt::format("give exactly one of pressure and energy, got both (pressure on "
                                  "line {})",
                                  lineOf(r.find("pressure"))));
+  }
+  if (material->detonation) {
+    // Unburnt explosive: ambient, no pressure, the chemical energy e0 (DESIGN §2).
+    if (spec.pressure)
+      r.fail("pressure", fmt::format("unburnt explosive '{}' has no pressure until it burns; leave pressure out "
+                                     "(its energy defaults to e0)",
+                                     material->name));
+    if (!spec.energy) spec.energy = std::get<Jwl>(material->eos).e0;
   }
   if (!spec.pressure && !spec.energy) {
     r.fail("pressure",
@@ -396,7 +460,7 @@ CaseSpec readCase(const std::string& text, const std::string& source,
   c.output = readOutput(root, c.time);
   c.particles = readParticles(root, c.geometry);
   c.solver = readSolver(root);
-  c.materials = readMaterials(root, ctx);
+  c.materials = readMaterials(root, ctx, c.geometry);
   c.regions = readRegions(root, c.geometry, c.materials, ctx);
   readBoundaries(root, c);
   return c;

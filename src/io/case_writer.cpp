@@ -133,6 +133,26 @@ std::string resolvedCaseToml(const CaseSpec& c) {
     viscosity.insert("beta", m.viscosity.beta);
     viscosity.insert("eta", m.viscosity.eta);
     material.insert("viscosity", std::move(viscosity));
+    if (m.detonation) {
+      const DetonationSpec& d = *m.detonation;
+      toml::table det;
+      det.insert("model", d.model == BurnModel::Max ? "max" : d.model == BurnModel::Volume ? "volume" : "programmed");
+      if (d.velocity) det.insert("velocity", *d.velocity);
+      if (d.cjPressure) det.insert("cj_pressure", *d.cjPressure);
+      det.insert("width", d.width);
+      toml::array inits;
+      for (const auto& in : d.initiators) {
+        toml::table t;
+        const bool plane = in.kind == InitiatorSpec::Kind::Plane;
+        t.insert("type", plane ? "plane" : in.kind == InitiatorSpec::Kind::Line ? "line" : "point");
+        t.insert("point", toArray(in.point));
+        if (in.kind != InitiatorSpec::Kind::Point) t.insert(plane ? "normal" : "direction", toArray(in.direction));
+        t.insert("time", in.time);
+        inits.push_back(std::move(t));
+      }
+      if (!inits.empty()) det.insert("initiators", std::move(inits));
+      material.insert("detonation", std::move(det));
+    }
     materials.insert(m.name, std::move(material));
   }
   root.insert("materials", std::move(materials));

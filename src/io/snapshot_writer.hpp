@@ -12,13 +12,13 @@
 
 namespace undex {
 
-/// Writes DIR/snapshots/NNNN.csv with columns <axes>, v<axes>, rho, p, e, h, mat (real
-/// particles in their initial order) and keeps DIR/snapshots/index.csv (index,time,file)
-/// up to date after every snapshot.
+/// Writes DIR/snapshots/NNNN.csv with columns <axes>, v<axes>, rho, p, e, h, mat and, when
+/// the case has an explosive, burn (real particles in their initial order) and keeps
+/// DIR/snapshots/index.csv (index,time,file) up to date after every snapshot.
 class SnapshotWriter {
  public:
-  SnapshotWriter(std::filesystem::path dir, std::vector<std::string> axes)
-      : dir_(std::move(dir) / "snapshots"), axes_(std::move(axes)) {
+  SnapshotWriter(std::filesystem::path dir, std::vector<std::string> axes, bool withBurn = false)
+      : dir_(std::move(dir) / "snapshots"), axes_(std::move(axes)), withBurn_(withBurn) {
     std::filesystem::create_directories(dir_);
   }
 
@@ -31,7 +31,7 @@ class SnapshotWriter {
       std::string header;
       for (const auto& a : axes_) header += a + ",";
       for (const auto& a : axes_) header += "v" + a + ",";
-      header += "rho,p,e,h,mat\n";
+      header += withBurn_ ? "rho,p,e,h,mat,burn\n" : "rho,p,e,h,mat\n";
       out << header;
       // Real particles in their initial order, whatever the current sort.
       const std::vector<std::size_t> byId = orderById(P);
@@ -40,8 +40,10 @@ class SnapshotWriter {
         buf.clear();
         for (int k = 0; k < D; ++k) fmt::format_to(std::back_inserter(buf), "{:.10g},", P.x[k][i]);
         for (int k = 0; k < D; ++k) fmt::format_to(std::back_inserter(buf), "{:.10g},", P.v[k][i]);
-        fmt::format_to(std::back_inserter(buf), "{:.10g},{:.10g},{:.10g},{:.10g},{}\n", P.rho[i], P.p[i],
-                       P.e[i], P.h[i], P.mat[i]);
+        fmt::format_to(std::back_inserter(buf), "{:.10g},{:.10g},{:.10g},{:.10g},{}", P.rho[i], P.p[i], P.e[i],
+                       P.h[i], P.mat[i]);
+        if (withBurn_) fmt::format_to(std::back_inserter(buf), ",{:.6g}", P.burn[i]);
+        buf.push_back('\n');
         out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
       }
       f.commit();
@@ -63,6 +65,7 @@ class SnapshotWriter {
   };
   std::filesystem::path dir_;
   std::vector<std::string> axes_;
+  bool withBurn_ = false;
   std::vector<Entry> entries_;
 };
 

@@ -78,6 +78,12 @@ std::string infoTyped(const CaseSpec& c) {
   s += fmt::format("first dt    {:.4e} s  (~{:.0f} steps to t = {:g} s at that step)\n", sim.firstTimeStep(),
                    (c.time.end - c.time.start) / sim.firstTimeStep(), c.time.end);
   s += fmt::format("formulation {}\n", c.solver.formulation == Formulation::Mls ? "mls" : "conservative");
+  for (const auto& x : sim.explosives()) {
+    s += fmt::format("explosive   {}: C-J state from its JWL constants: D = {:.1f} m/s, P_CJ = {:.4g} GPa, "
+                     "rho_CJ = {:.1f} kg/m3, u_CJ = {:.1f} m/s; burns at D = {:.1f} m/s\n",
+                     x.name, x.cj.D, x.cj.p * 1e-9, x.cj.rho, x.cj.u, x.burn.velocity);
+    for (const auto& w : x.warnings) s += "  WARNING: " + w + "\n";
+  }
   s += "\n# resolved case\n";
   s += resolvedCaseToml(c);
   return s;
@@ -105,7 +111,12 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
   log << fmt::format("first dt {:.4e} s\n", sim.firstTimeStep());
 
   const auto start = sim.conservation();
-  SnapshotWriter snaps(o.outDir, axisNames(c.geometry.type));
+  SnapshotWriter snaps(o.outDir, axisNames(c.geometry.type), !sim.explosives().empty());
+  for (const auto& x : sim.explosives())
+    for (const auto& w : x.warnings) {
+      log << "WARNING: " << w << "\n";
+      std::fprintf(stderr, "undex: warning: %s\n", w.c_str());
+    }
   const std::vector<double> outTimes = snapshotTimes(c);
   std::size_t next = 0;
   if (!outTimes.empty() && outTimes[0] <= c.time.start) {
@@ -180,6 +191,17 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
   for (std::size_t k = 0; k < c.materials.size(); ++k)
     mats.push_back({{"index", k}, {"name", c.materials[k].name}, {"eos", std::string(eosName(c.materials[k].eos))}});
   j["materials"] = mats;
+  if (!sim.explosives().empty()) {
+    nlohmann::json ex = nlohmann::json::array();
+    for (const auto& x : sim.explosives()) {
+      ex.push_back({{"material", x.name},
+                    {"cj_computed", {{"D", x.cj.D}, {"p", x.cj.p}, {"rho", x.cj.rho}, {"u", x.cj.u}, {"c", x.cj.c}}},
+                    {"burn_velocity", x.burn.velocity},
+                    {"warnings", x.warnings}});
+    }
+    j["explosives"] = ex;
+    j["conservation"]["chemical_energy_released"] = sim.chemicalEnergyReleased();
+  }
   j["status"] = out.status;
   if (!out.message.empty()) j["message"] = out.message;
   {

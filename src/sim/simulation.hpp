@@ -25,6 +25,7 @@
 #include "neighbors/cell_list.hpp"
 #include "physics/rhs_conservative.hpp"
 #include "physics/rhs_mls.hpp"
+#include "sim/explosives.hpp"
 #include "sim/initial_conditions.hpp"
 
 namespace undex {
@@ -53,6 +54,13 @@ class Simulation {
       opt_.viscosity.eta.push_back(m.viscosity.eta);
     }
     opt_.alpha = alpha_;
+    explosives_ = resolveExplosives(c);
+    burnOf_.assign(c.materials.size(), -1);
+    burnSpeed_.assign(c.materials.size(), 0.0);
+    for (std::size_t k = 0; k < explosives_.size(); ++k) {
+      burnOf_[static_cast<std::size_t>(explosives_[k].material)] = static_cast<int>(k);
+      burnSpeed_[static_cast<std::size_t>(explosives_[k].material)] = explosives_[k].burn.velocity;
+    }
     opt_.conditionLimit = c.solver.mlsConditionLimit;
     limits_ = TimeStepLimits{c.time.cfl, c.time.accelFactor};
 
@@ -87,10 +95,11 @@ class Simulation {
     }
 
     P_ = makeParticles<D>(c, eos_, [this](const Vec<D>& x) { return !piston_ || !piston_->inside(x); });
+    lightExplosives();
     sortByCell();
     updateEos();
     evaluate();
-    dtFirst_ = stableTimeStep(P_, opt_.viscosity, limits_);
+    dtFirst_ = stableTimeStep(P_, opt_.viscosity, limits_, burnSpeed_);
     checkState("initial state");
   }
 
@@ -105,11 +114,22 @@ class Simulation {
   /// formulation's energy error.
   double boundaryWork() const { return boundaryWork_; }
   const CaseSpec& spec() const { return case_; }
+  const std::vector<ExplosiveInfo>& explosives() const { return explosives_; }
+  /// Chemical energy released so far, Σ m F e0 over the explosives [J] (per unit area in
+  /// 1D planar, per unit length in 2D Cartesian).
+  double chemicalEnergyReleased() const {
+    double s = 0.0;
+    for (std::size_t i = 0; i < P_.nReal; ++i) {
+      const int b = burnOf_[static_cast<std::size_t>(P_.mat[i])];
+      if (b >= 0) s += P_.m[i] * P_.burn[i] * std::get<Jwl>(eos_[static_cast<std::size_t>(P_.mat[i])]).e0;
+    }
+    return s;
+  }
 
   /// Advance one step toward tTarget (never past it); returns the step taken.
   /// Throws InstabilityError when the state goes bad or the step collapses.
   double step(double tTarget) {
-    double dt = stableTimeStep(P_, opt_.viscosity, limits_);
+    double dt = stableTimeStep(P_, opt_.viscosity, limits_, burnSpeed_);
     if (case_.time.dtMax > 0.0) dt = std::min(dt, case_.time.dtMax);
     if (!(dt >= case_.time.dtCollapse * dtFirst_))
       throw InstabilityError(fmt::format("time step collapsed to {:.3e} s at t = {:.6e} s, step {} "
@@ -129,6 +149,7 @@ class Simulation {
       counters_.wallCrossings += piston_->reflectCrossings(P_);
     }
     counters_.wallCrossings += walls_.reflectCrossings(P_);
+    updateBurn(tNew);
     updateEos();
     const double powerBefore = boundaryPower_;
     evaluate();
@@ -145,15 +166,47 @@ class Simulation {
  private:
   static constexpr long kSortInterval = 16;  ///< steps between re-sorts by cell
 
-  /// p and c of the real particles from their EOS.
+  /// p and c of the real particles from their EOS; a burning explosive has p = F p_JWL
+  /// (and the products' sound speed, an upper bound that keeps dt safe).
   void updateEos() {
     const auto n = static_cast<long>(P_.nReal);
 #pragma omp parallel for schedule(static) if (n > kParallelThreshold)
     for (long li = 0; li < n; ++li) {
       const auto i = static_cast<std::size_t>(li);
       const Eos& eos = eos_[static_cast<std::size_t>(P_.mat[i])];
-      P_.p[i] = pressure(eos, P_.rho[i], P_.e[i]);
+      P_.p[i] = P_.burn[i] * pressure(eos, P_.rho[i], P_.e[i]);
       P_.c[i] = soundSpeed(eos, P_.rho[i], P_.e[i]);
+    }
+  }
+
+  /// Lighting times and initial burn fractions: 0 for explosives, 1 for inert matter.
+  void lightExplosives() {
+    for (std::size_t i = 0; i < P_.nReal; ++i) {
+      const int b = burnOf_[static_cast<std::size_t>(P_.mat[i])];
+      if (b < 0) {
+        P_.burn[i] = 1.0;
+        P_.tLight[i] = 0.0;
+        continue;
+      }
+      const auto& mat = case_.materials[static_cast<std::size_t>(P_.mat[i])];
+      double x[D];
+      for (int k = 0; k < D; ++k) x[k] = P_.x[k][i];
+      P_.tLight[i] = lightingTime(*mat.detonation, explosives_[static_cast<std::size_t>(b)].burn.velocity, x, D);
+      P_.burn[i] = burnFraction(explosives_[static_cast<std::size_t>(b)].burn, t_, P_.tLight[i], P_.h[i], P_.rho[i], 0.0);
+    }
+  }
+
+  /// Advance the burn fractions to time t (DESIGN §2: F never decreases).
+  void updateBurn(double t) {
+    if (explosives_.empty()) return;
+    const auto n = static_cast<long>(P_.nReal);
+#pragma omp parallel for schedule(static) if (n > kParallelThreshold)
+    for (long li = 0; li < n; ++li) {
+      const auto i = static_cast<std::size_t>(li);
+      if (P_.burn[i] >= 1.0) continue;
+      const int b = burnOf_[static_cast<std::size_t>(P_.mat[i])];
+      P_.burn[i] = burnFraction(explosives_[static_cast<std::size_t>(b)].burn, t, P_.tLight[i], P_.h[i], P_.rho[i],
+                                P_.burn[i]);
     }
   }
 
@@ -203,6 +256,8 @@ class Simulation {
     permute(P_.c);
     permute(P_.mat);
     permute(P_.id);
+    permute(P_.burn);
+    permute(P_.tLight);
     permute(P_.drho);
     permute(P_.de);
     permute(P_.dh);
@@ -232,6 +287,9 @@ class Simulation {
   double t_ = 0.0;
   int alpha_ = 0;
   std::vector<Eos> eos_;
+  std::vector<ExplosiveInfo> explosives_;
+  std::vector<int> burnOf_;         ///< per material: index into explosives_, or −1
+  std::vector<double> burnSpeed_;   ///< per material: D for explosives, 0 otherwise
   RhsOptions opt_;
   TimeStepLimits limits_;
   MirrorWalls<D> walls_;
