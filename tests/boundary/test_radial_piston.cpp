@@ -81,18 +81,19 @@ TEST(RadialPiston, MirrorsExactlyTheParticlesWithinReachOutsideTheCircle) {
   const double reach = 0.25;
   Particles<2> P;
   // Along the axes from the centre, so the distances are exact.
-  addPolar(P, 0.5, 0.0, 0.1, 0.0);                          // 0: on the surface → mirrored onto itself
-  addPolar(P, 0.75, std::numbers::pi / 2, 0.0, 0.0);        // 1: exactly reach outside → not mirrored
-  addPolar(P, 0.4, std::numbers::pi, -0.3, 0.05);           // 2: inside the piston → not mirrored
-  addPolar(P, 0.0, 0.0, 0.0, 0.0);                          // 3: at the centre → not mirrored
+  addPolar(P, 0.5, 0.0, 0.1, 0.0);                    // 0: on the surface → mirrored onto itself
+  addPolar(P, 0.75, std::numbers::pi / 2, 0.0, 0.0);  // 1: exactly reach outside → not mirrored
+  addPolar(P, 0.4, std::numbers::pi, -0.3, 0.05);     // 2: inside the piston → not mirrored
+  addPolar(P, 0.0, 0.0, 0.0, 0.0);                    // 3: at the centre → not mirrored
   // At other angles.
-  addPolar(P, 0.6, 0.5, 0.3, -0.2);                         // 4: 0.1 outside → mirrored
-  addPolar(P, 0.7499, 2.0, -0.1, 0.4);                      // 5: just within reach → mirrored
-  addPolar(P, 0.7501, 4.0, 0.2, 0.2);                       // 6: just beyond reach → not
-  addPolar(P, 0.55, 5.5, 0.0, 1.0);                         // 7: mirrored
-  addPolar(P, 2.0, 1.0, 0.0, 0.0);                          // 8: far away → not
+  addPolar(P, 0.6, 0.5, 0.3, -0.2);     // 4: 0.1 outside → mirrored
+  addPolar(P, 0.7499, 2.0, -0.1, 0.4);  // 5: just within reach → mirrored
+  addPolar(P, 0.7501, 4.0, 0.2, 0.2);   // 6: just beyond reach → not
+  addPolar(P, 0.55, 5.5, 0.0, 1.0);     // 7: mirrored
+  addPolar(P, 2.0, 1.0, 0.0, 0.0);      // 8: far away → not
   // A ring of 16 particles at 0.625, all within reach.
-  for (int j = 0; j < 16; ++j) addPolar(P, 0.625, 2.0 * std::numbers::pi * (j + 0.3) / 16.0, 0.05 * j, -0.02 * j);
+  for (int j = 0; j < 16; ++j)
+    addPolar(P, 0.625, 2.0 * std::numbers::pi * (j + 0.3) / 16.0, 0.05 * j, -0.02 * j);
   const std::size_t nReal = P.nReal;
   const Particles<2> before = P;
 
@@ -181,10 +182,10 @@ TEST(RadialPiston, ReflectCrossingsPutsInsideParticlesBackOutside) {
   RadialPiston<2> piston(kCentre, kR0, kT0, ramp());
   piston.setTime(2.0);  // R = 0.8, u = 0.4
   Particles<2> P;
-  addPolar(P, 0.7, 0.3, -0.5, 0.2);   // 0: crossed, 0.1 inside → 0.9
-  addPolar(P, 0.79, 2.5, 0.1, -0.3);  // 1: crossed → 0.81
+  addPolar(P, 0.7, 0.3, -0.5, 0.2);         // 0: crossed, 0.1 inside → 0.9
+  addPolar(P, 0.79, 2.5, 0.1, -0.3);        // 1: crossed → 0.81
   addPolar(P, 0.8 + 1e-9, 4.0, -0.2, 0.0);  // 2: just outside, untouched
-  addPolar(P, 1.2, 1.0, -1.0, 0.5);   // 3: outside, untouched
+  addPolar(P, 1.2, 1.0, -1.0, 0.5);         // 3: outside, untouched
   const Particles<2> before = P;
   // A mirror particle inside the piston is not the reflection's business.
   P.resizeState(5);
@@ -232,11 +233,11 @@ TEST(RadialPiston, InsideIsStrictlyWithinTheCurrentRadius) {
   RadialPiston<2> piston(kCentre, kR0, kT0, ramp());
   EXPECT_TRUE(piston.inside(kCentre));
   EXPECT_TRUE(piston.inside(Vec<2>{{0.25 + 0.4999, -0.5}}));
-  EXPECT_FALSE(piston.inside(Vec<2>{{0.75, -0.5}}));  // on the surface: outside
-  EXPECT_FALSE(piston.inside(Vec<2>{{0.25, 0.0}}));   // on the surface, along y
+  EXPECT_FALSE(piston.inside(Vec<2>{{0.75, -0.5}}));                // on the surface: outside
+  EXPECT_FALSE(piston.inside(Vec<2>{{0.25, 0.0}}));                 // on the surface, along y
   EXPECT_FALSE(piston.inside(Vec<2>{{0.25 + 0.36, -0.5 + 0.36}}));  // ρ = 0.509
   EXPECT_TRUE(piston.inside(Vec<2>{{0.25 + 0.35, -0.5 - 0.35}}));   // ρ = 0.495
-  piston.setTime(2.0);  // R = 0.8
+  piston.setTime(2.0);                                              // R = 0.8
   EXPECT_TRUE(piston.inside(Vec<2>{{0.75, -0.5}}));
   EXPECT_TRUE(piston.inside(Vec<2>{{0.25 - 0.79, -0.5}}));
   EXPECT_FALSE(piston.inside(Vec<2>{{0.25, -0.5 - 0.81}}));

@@ -122,8 +122,8 @@ TEST(VelocityProgram, DisplacementIsTheAreaUnderThePiecewiseLinearVelocity) {
 
 TEST(VelocityProgram, DisplacementAgreesWithAFineMidpointRule) {
   const VelocityProgram p = table();
-  const std::vector<std::pair<double, double>> intervals = {
-      {0.3, 1.7}, {1.1, 4.9}, {-0.5, 5.5}, {2.2, 3.9}, {3.7, 6.1}, {0.9, 2.05}};
+  const std::vector<std::pair<double, double>> intervals = {{0.3, 1.7}, {1.1, 4.9}, {-0.5, 5.5},
+                                                            {2.2, 3.9}, {3.7, 6.1}, {0.9, 2.05}};
   for (const auto& [t0, t1] : intervals) {
     // Midpoint is exact on linear pieces; the error is only in the steps holding a
     // breakpoint, at most |Δu'| step² each: Σ|Δu'| = 20 + 40 + 20, step ≤ 6.6e-5 → 4e-7.

@@ -608,7 +608,8 @@ CaseSpec pistonRoundTrip(const std::string& text, const std::string& source) {
   const CaseSpec a = readCaseText(text, source);
   const std::string resolved = resolvedCaseToml(a);
   const CaseSpec b = readCaseText(resolved, "resolved.toml");
-  EXPECT_EQ(resolvedCaseToml(b), replaced(resolved, "(from " + source + ")", "(from resolved.toml)"))
+  EXPECT_EQ(resolvedCaseToml(b),
+            replaced(resolved, "(from " + source + ")", "(from resolved.toml)"))
       << resolved;
   return b;
 }
@@ -630,20 +631,21 @@ TEST(CaseReader, PistonWithAConstantVelocityReadsAndRoundTrips) {
   EXPECT_EQ(b.boundaries[0][1].kind, BoundaryKind::Wall);
 
   // The same as a sub-table, and a signed velocity (a max face pushed in: u < 0).
-  const std::string table =
-      replaced(kPlanarPiston, "xmax = \"wall\"\n", "[boundaries.xmax]\ntype = \"piston\"\nvelocity = -50\n");
+  const std::string table = replaced(kPlanarPiston, "xmax = \"wall\"\n",
+                                     "[boundaries.xmax]\ntype = \"piston\"\nvelocity = -50\n");
   const CaseSpec t = readCaseText(table, "piston.toml");
   EXPECT_EQ(t.boundaries[0][1].kind, BoundaryKind::Piston);
   EXPECT_EQ(t.boundaries[0][1].velocity.velocities, std::vector<double>{-50.0});
   // The default for a face that is not named is still open.
-  EXPECT_EQ(readCaseText(replaced(kPlanarPiston, "xmax = \"wall\"\n", ""), "piston.toml").boundaries[0][1].kind,
+  EXPECT_EQ(readCaseText(replaced(kPlanarPiston, "xmax = \"wall\"\n", ""), "piston.toml")
+                .boundaries[0][1]
+                .kind,
             BoundaryKind::Open);
 }
 
 TEST(CaseReader, PistonWithAVelocityTableReadsAndRoundTrips) {
-  const std::string text =
-      replaced(kPlanarPiston, "velocity = 1000.0",
-               "times = [0.0, 2e-6, 5e-6], velocities = [0.0, 500.0, 250.0]");
+  const std::string text = replaced(kPlanarPiston, "velocity = 1000.0",
+                                    "times = [0.0, 2e-6, 5e-6], velocities = [0.0, 500.0, 250.0]");
   const CaseSpec c = readCaseText(text, "piston.toml");
   const VelocityProgram& u = c.boundaries[0][0].velocity;
   EXPECT_EQ(c.boundaries[0][0].kind, BoundaryKind::Piston);
@@ -659,29 +661,33 @@ TEST(CaseReader, PistonWithAVelocityTableReadsAndRoundTrips) {
 }
 
 TEST(CaseReader, PistonErrorsNameTheKey) {
-  const std::string both =
-      replaced(kPlanarPiston, "velocity = 1000.0", "velocity = 1000.0, times = [0.0], velocities = [1.0]");
+  const std::string both = replaced(kPlanarPiston, "velocity = 1000.0",
+                                    "velocity = 1000.0, times = [0.0], velocities = [1.0]");
   const CaseError e = errorOf(both);
   EXPECT_EQ(e.key(), "boundaries.xmin.velocity");
   EXPECT_EQ(e.line(), lineAt(both, "xmin ="));
   EXPECT_TRUE(contains(e.what(), "give either velocity or times/velocities, not both")) << e.what();
 
   const std::string descending =
-      replaced(kPlanarPiston, "velocity = 1000.0", "times = [0.0, 2e-6, 1e-6], velocities = [0.0, 1.0, 2.0]");
+      replaced(kPlanarPiston, "velocity = 1000.0",
+               "times = [0.0, 2e-6, 1e-6], velocities = [0.0, 1.0, 2.0]");
   const CaseError d = errorOf(descending);
   EXPECT_EQ(d.key(), "boundaries.xmin.times[2]");
   EXPECT_EQ(d.line(), lineAt(descending, "xmin ="));
-  EXPECT_TRUE(contains(d.what(), "must be strictly ascending, got " + std::string("1e-06 after 2e-06")))
+  EXPECT_TRUE(
+      contains(d.what(), "must be strictly ascending, got " + std::string("1e-06 after 2e-06")))
       << d.what();
-  const CaseError repeated = errorOf(
-      replaced(kPlanarPiston, "velocity = 1000.0", "times = [0.0, 1e-6, 1e-6], velocities = [0.0, 1.0, 2.0]"));
+  const CaseError repeated =
+      errorOf(replaced(kPlanarPiston, "velocity = 1000.0",
+                       "times = [0.0, 1e-6, 1e-6], velocities = [0.0, 1.0, 2.0]"));
   EXPECT_EQ(repeated.key(), "boundaries.xmin.times[2]");
   EXPECT_TRUE(contains(repeated.what(), "strictly ascending")) << repeated.what();
 
-  const CaseError lengths = errorOf(
-      replaced(kPlanarPiston, "velocity = 1000.0", "times = [0.0, 1e-6, 2e-6], velocities = [0.0, 1.0]"));
+  const CaseError lengths = errorOf(replaced(kPlanarPiston, "velocity = 1000.0",
+                                             "times = [0.0, 1e-6, 2e-6], velocities = [0.0, 1.0]"));
   EXPECT_EQ(lengths.key(), "boundaries.xmin.velocities");
-  EXPECT_TRUE(contains(lengths.what(), "expected 3 numbers (one per entry of times), got 2")) << lengths.what();
+  EXPECT_TRUE(contains(lengths.what(), "expected 3 numbers (one per entry of times), got 2"))
+      << lengths.what();
 
   const CaseError empty =
       errorOf(replaced(kPlanarPiston, "velocity = 1000.0", "times = [], velocities = []"));
@@ -690,16 +696,20 @@ TEST(CaseReader, PistonErrorsNameTheKey) {
 
   const CaseError none = errorOf(replaced(kPlanarPiston, ", velocity = 1000.0", ""));
   EXPECT_EQ(none.key(), "boundaries.xmin.velocity");
-  EXPECT_TRUE(contains(none.what(), "a piston needs velocity [m/s] or times [s] with velocities [m/s]"))
+  EXPECT_TRUE(
+      contains(none.what(), "a piston needs velocity [m/s] or times [s] with velocities [m/s]"))
       << none.what();
-  const CaseError onlyTimes = errorOf(replaced(kPlanarPiston, "velocity = 1000.0", "times = [0.0]"));
+  const CaseError onlyTimes =
+      errorOf(replaced(kPlanarPiston, "velocity = 1000.0", "times = [0.0]"));
   EXPECT_EQ(onlyTimes.key(), "boundaries.xmin.velocities");
-  EXPECT_TRUE(contains(onlyTimes.what(), "missing required key in [boundaries.xmin]")) << onlyTimes.what();
+  EXPECT_TRUE(contains(onlyTimes.what(), "missing required key in [boundaries.xmin]"))
+      << onlyTimes.what();
 
   const CaseError noType = errorOf(replaced(kPlanarPiston, "type = \"piston\", ", ""));
   EXPECT_EQ(noType.key(), "boundaries.xmin.type");
   EXPECT_TRUE(contains(noType.what(), "missing required key")) << noType.what();
-  const CaseError wrongType = errorOf(replaced(kPlanarPiston, "type = \"piston\"", "type = \"pistn\""));
+  const CaseError wrongType =
+      errorOf(replaced(kPlanarPiston, "type = \"piston\"", "type = \"pistn\""));
   EXPECT_EQ(wrongType.key(), "boundaries.xmin.type");
   EXPECT_TRUE(contains(wrongType.what(), "did you mean 'piston'?")) << wrongType.what();
   const CaseError unknown = errorOf(replaced(kPlanarPiston, "velocity = 1000.0", "speed = 1000.0"));
@@ -714,18 +724,20 @@ TEST(CaseReader, PistonCannotBeTheAxisButMayStartOffIt) {
   const CaseError e = errorOf(onAxis);
   EXPECT_EQ(e.key(), "boundaries.rmin.type");
   EXPECT_EQ(e.line(), lineAt(onAxis, "rmin ="));
-  EXPECT_TRUE(contains(e.what(), "the face r = 0 is the symmetry axis; it cannot be a piston")) << e.what();
+  EXPECT_TRUE(contains(e.what(), "the face r = 0 is the symmetry axis; it cannot be a piston"))
+      << e.what();
 
   // Off the axis (cases/piston_cylindrical.toml) the inner face may be a piston, and is
   // open unless told; "axis" is then not a value it can take.
-  const std::string off = replaced(replaced(replaced(onAxis, "min = [0.0]", "min = [0.005]"), "min = [0.0]",
-                                            "min = [0.005]"),
-                                   "velocity = 1.0", "velocity = 200.0");
+  const std::string off = replaced(
+      replaced(replaced(onAxis, "min = [0.0]", "min = [0.005]"), "min = [0.0]", "min = [0.005]"),
+      "velocity = 1.0", "velocity = 200.0");
   const CaseSpec c = readCaseText(off, "piston.toml");
   EXPECT_EQ(c.boundaries[0][0].kind, BoundaryKind::Piston);
   EXPECT_EQ(c.boundaries[0][0].velocity.velocities, std::vector<double>{200.0});
-  EXPECT_EQ(readCaseText(replaced(off, "rmin = { type = \"piston\", velocity = 200.0 }", "rmax = \"open\""),
-                         "piston.toml")
+  EXPECT_EQ(readCaseText(
+                replaced(off, "rmin = { type = \"piston\", velocity = 200.0 }", "rmax = \"open\""),
+                "piston.toml")
                 .boundaries[0][0]
                 .kind,
             BoundaryKind::Open);
@@ -759,10 +771,11 @@ TEST(CaseReader, RadialPistonAndPolarLatticeReadAndRoundTrip) {
   EXPECT_EQ(b.particles.innerRadius, c.particles.innerRadius);
 
   // A table for the radial piston too, and the polar lattice's defaults.
-  const std::string table = replaced(
-      replaced(replaced(kRadialPiston, "velocity = 200.0 }", "times = [0.0, 1e-6], velocities = [0.0, 200.0] }"),
-               "center = [0.0, 0.0]\ninner_radius = 0.005\n", ""),
-      "center = [0.0, 0.0], radius", "center = [0.001, 0.002], radius");
+  const std::string table =
+      replaced(replaced(replaced(kRadialPiston, "velocity = 200.0 }",
+                                 "times = [0.0, 1e-6], velocities = [0.0, 200.0] }"),
+                        "center = [0.0, 0.0]\ninner_radius = 0.005\n", ""),
+               "center = [0.0, 0.0], radius", "center = [0.001, 0.002], radius");
   const CaseSpec t = readCaseText(table, "radial.toml");
   EXPECT_EQ(t.radialPiston->center, (std::vector<double>{0.001, 0.002}));
   EXPECT_EQ(t.radialPiston->velocity.times, (std::vector<double>{0.0, 1e-6}));
@@ -774,7 +787,9 @@ TEST(CaseReader, RadialPistonAndPolarLatticeReadAndRoundTrip) {
   EXPECT_EQ(tb.radialPiston->center, t.radialPiston->center);
 
   // No radial piston: none in the case, none in the resolved text.
-  const std::string without = replaced(kRadialPiston, "radial_piston = { center = [0.0, 0.0], radius = 0.005, velocity = 200.0 }\n", "");
+  const std::string without =
+      replaced(kRadialPiston,
+               "radial_piston = { center = [0.0, 0.0], radius = 0.005, velocity = 200.0 }\n", "");
   EXPECT_FALSE(readCaseText(without, "radial.toml").radialPiston.has_value());
   EXPECT_FALSE(contains(resolvedCaseToml(readCaseText(without, "radial.toml")), "radial_piston"));
 
@@ -799,42 +814,56 @@ pressure = 0.0
 [boundaries]
 radial_piston = { center = [0.0, 0.0, 0.0], radius = 0.005, velocity = 100.0 }
 )";
-  EXPECT_EQ(readCaseText(cube, "cube.toml").radialPiston->center, (std::vector<double>{0.0, 0.0, 0.0}));
-  const CaseError cube2 = errorOf(replaced(cube, "center = [0.0, 0.0, 0.0]", "center = [0.0, 0.0]"));
+  EXPECT_EQ(readCaseText(cube, "cube.toml").radialPiston->center,
+            (std::vector<double>{0.0, 0.0, 0.0}));
+  const CaseError cube2 =
+      errorOf(replaced(cube, "center = [0.0, 0.0, 0.0]", "center = [0.0, 0.0]"));
   EXPECT_EQ(cube2.key(), "boundaries.radial_piston.center");
-  EXPECT_TRUE(contains(cube2.what(), "expected 3 numbers (one per axis x, y, z), got 2")) << cube2.what();
+  EXPECT_TRUE(contains(cube2.what(), "expected 3 numbers (one per axis x, y, z), got 2"))
+      << cube2.what();
 }
 
 TEST(CaseReader, RadialPistonErrorsNameTheKey) {
   // Only the Cartesian 2D and 3D geometries have it.
-  const std::string planar = replaced(kPlanarPiston, "xmax = \"wall\"", "radial_piston = { center = [0.0], radius = 0.005, velocity = 200.0 }");
+  const std::string planar =
+      replaced(kPlanarPiston, "xmax = \"wall\"",
+               "radial_piston = { center = [0.0], radius = 0.005, velocity = 200.0 }");
   const CaseError p = errorOf(planar);
   EXPECT_EQ(p.key(), "boundaries.radial_piston");
   EXPECT_EQ(p.line(), lineAt(planar, "radial_piston"));
-  EXPECT_TRUE(contains(p.what(), "unknown key in [boundaries] for planar geometry (axes: x)")) << p.what();
-  const CaseError spherical = errorOf(replaced(replaced(kOnAxis, "type = \"cylindrical\"", "type = \"spherical\""),
-                                         "rmax = \"open\"", "radial_piston = { center = [0.0], radius = 0.1, velocity = 1.0 }"));
+  EXPECT_TRUE(contains(p.what(), "unknown key in [boundaries] for planar geometry (axes: x)"))
+      << p.what();
+  const CaseError spherical = errorOf(replaced(
+      replaced(kOnAxis, "type = \"cylindrical\"", "type = \"spherical\""), "rmax = \"open\"",
+      "radial_piston = { center = [0.0], radius = 0.1, velocity = 1.0 }"));
   EXPECT_EQ(spherical.key(), "boundaries.radial_piston");
   EXPECT_TRUE(contains(spherical.what(), "for spherical geometry (axes: r)")) << spherical.what();
 
-  const CaseError radius = errorOf(replaced(kRadialPiston, "radius = 0.005, velocity", "radius = 0, velocity"));
+  const CaseError radius =
+      errorOf(replaced(kRadialPiston, "radius = 0.005, velocity", "radius = 0, velocity"));
   EXPECT_EQ(radius.key(), "boundaries.radial_piston.radius");
   EXPECT_TRUE(contains(radius.what(), "must be greater than 0, got 0")) << radius.what();
   const CaseError noRadius = errorOf(replaced(kRadialPiston, "radius = 0.005, ", ""));
   EXPECT_EQ(noRadius.key(), "boundaries.radial_piston.radius");
-  EXPECT_TRUE(contains(noRadius.what(), "missing required key in [boundaries.radial_piston]")) << noRadius.what();
-  const CaseError center = errorOf(replaced(kRadialPiston, "{ center = [0.0, 0.0]", "{ center = [0.0]"));
+  EXPECT_TRUE(contains(noRadius.what(), "missing required key in [boundaries.radial_piston]"))
+      << noRadius.what();
+  const CaseError center =
+      errorOf(replaced(kRadialPiston, "{ center = [0.0, 0.0]", "{ center = [0.0]"));
   EXPECT_EQ(center.key(), "boundaries.radial_piston.center");
-  EXPECT_TRUE(contains(center.what(), "expected 2 numbers (one per axis x, y), got 1")) << center.what();
-  const CaseError both = errorOf(replaced(kRadialPiston, "velocity = 200.0", "velocity = 200.0, times = [0.0], velocities = [200.0]"));
+  EXPECT_TRUE(contains(center.what(), "expected 2 numbers (one per axis x, y), got 1"))
+      << center.what();
+  const CaseError both = errorOf(replaced(kRadialPiston, "velocity = 200.0",
+                                          "velocity = 200.0, times = [0.0], velocities = [200.0]"));
   EXPECT_EQ(both.key(), "boundaries.radial_piston.velocity");
   EXPECT_TRUE(contains(both.what(), "not both")) << both.what();
-  const CaseError descending = errorOf(replaced(kRadialPiston, "velocity = 200.0", "times = [1e-6, 0.0], velocities = [0.0, 200.0]"));
+  const CaseError descending = errorOf(replaced(kRadialPiston, "velocity = 200.0",
+                                                "times = [1e-6, 0.0], velocities = [0.0, 200.0]"));
   EXPECT_EQ(descending.key(), "boundaries.radial_piston.times[1]");
   const CaseError noVelocity = errorOf(replaced(kRadialPiston, ", velocity = 200.0", ""));
   EXPECT_EQ(noVelocity.key(), "boundaries.radial_piston.velocity");
   EXPECT_TRUE(contains(noVelocity.what(), "a piston needs velocity")) << noVelocity.what();
-  const CaseError typed = errorOf(replaced(kRadialPiston, "{ center", "{ type = \"piston\", center"));
+  const CaseError typed =
+      errorOf(replaced(kRadialPiston, "{ center", "{ type = \"piston\", center"));
   EXPECT_EQ(typed.key(), "boundaries.radial_piston.type");
   EXPECT_TRUE(contains(typed.what(), "unknown key in [boundaries.radial_piston]")) << typed.what();
 }
@@ -845,7 +874,8 @@ TEST(CaseReader, RadialVelocityOfARegion) {
   ASSERT_TRUE(c.regions[0].radialVelocity.has_value());
   EXPECT_EQ(*c.regions[0].radialVelocity, -1.0);
   EXPECT_EQ(c.regions[0].center, std::vector<double>{0.0});  // the origin by default
-  const std::string centred = replaced(text, "radial_velocity = -1.0", "radial_velocity = -1.0\ncenter = [0.25]");
+  const std::string centred =
+      replaced(text, "radial_velocity = -1.0", "radial_velocity = -1.0\ncenter = [0.25]");
   const CaseSpec cc = readCaseText(centred, "noh.toml");
   EXPECT_EQ(cc.regions[0].center, std::vector<double>{0.25});
   const CaseSpec b = pistonRoundTrip(centred, "noh.toml");
@@ -854,23 +884,28 @@ TEST(CaseReader, RadialVelocityOfARegion) {
   // Without it the region keeps its uniform velocity and has no radial one.
   EXPECT_FALSE(readCaseText(kOnAxis, "noh.toml").regions[0].radialVelocity.has_value());
 
-  const std::string both = replaced(kOnAxis, "velocity = [-1.0]", "velocity = [-1.0]\nradial_velocity = -1.0");
+  const std::string both =
+      replaced(kOnAxis, "velocity = [-1.0]", "velocity = [-1.0]\nradial_velocity = -1.0");
   const CaseError e = errorOf(both);
   EXPECT_EQ(e.key(), "regions[0].radial_velocity");
   EXPECT_EQ(e.line(), lineAt(both, "radial_velocity"));
-  EXPECT_TRUE(contains(e.what(), "give either velocity or radial_velocity, not both (velocity on line " +
-                                     std::to_string(lineAt(both, "velocity = [-1.0]")) + ")"))
+  EXPECT_TRUE(
+      contains(e.what(), "give either velocity or radial_velocity, not both (velocity on line " +
+                             std::to_string(lineAt(both, "velocity = [-1.0]")) + ")"))
       << e.what();
 
-  const std::string lone = replaced(kOnAxis, "velocity = [-1.0]", "velocity = [-1.0]\ncenter = [0.0]");
+  const std::string lone =
+      replaced(kOnAxis, "velocity = [-1.0]", "velocity = [-1.0]\ncenter = [0.0]");
   const CaseError l = errorOf(lone);
   EXPECT_EQ(l.key(), "regions[0].center");
   EXPECT_EQ(l.line(), lineAt(lone, "center"));
   EXPECT_TRUE(contains(l.what(), "center only goes with radial_velocity")) << l.what();
 
-  const CaseError length = errorOf(replaced(text, "radial_velocity = -1.0", "radial_velocity = -1.0\ncenter = [0.0, 0.0]"));
+  const CaseError length = errorOf(
+      replaced(text, "radial_velocity = -1.0", "radial_velocity = -1.0\ncenter = [0.0, 0.0]"));
   EXPECT_EQ(length.key(), "regions[0].center");
-  EXPECT_TRUE(contains(length.what(), "expected 1 number (one per axis r), got 2")) << length.what();
+  EXPECT_TRUE(contains(length.what(), "expected 1 number (one per axis r), got 2"))
+      << length.what();
 }
 
 TEST(CaseReader, PolarLatticeIsForCartesian2dOnly) {
@@ -878,7 +913,9 @@ TEST(CaseReader, PolarLatticeIsForCartesian2dOnly) {
   const CaseError e = errorOf(planar);
   EXPECT_EQ(e.key(), "particles.lattice");
   EXPECT_EQ(e.line(), lineAt(planar, "lattice"));
-  EXPECT_TRUE(contains(e.what(), "a polar lattice exists for cartesian-2d geometry only, got planar")) << e.what();
+  EXPECT_TRUE(
+      contains(e.what(), "a polar lattice exists for cartesian-2d geometry only, got planar"))
+      << e.what();
   const CaseError axi = errorOf(replaced(kOnAxis, "dx = 0.01", "dx = 0.01\nlattice = \"polar\""));
   EXPECT_EQ(axi.key(), "particles.lattice");
   EXPECT_TRUE(contains(axi.what(), "got cylindrical")) << axi.what();
@@ -889,21 +926,27 @@ TEST(CaseReader, PolarLatticeIsForCartesian2dOnly) {
   EXPECT_EQ(c.line(), lineAt(lone, "center"));
   EXPECT_TRUE(contains(c.what(), "center only goes with lattice = \"polar\"")) << c.what();
   // Also when the lattice is named Cartesian, and for inner_radius.
-  const CaseError named = errorOf(replaced(kRadialPiston, "lattice = \"polar\"", "lattice = \"cartesian\""));
+  const CaseError named =
+      errorOf(replaced(kRadialPiston, "lattice = \"polar\"", "lattice = \"cartesian\""));
   EXPECT_EQ(named.key(), "particles.center");
   const CaseError inner = errorOf(replaced(kSod, "dx = 0.0025", "dx = 0.0025\ninner_radius = 0.1"));
   EXPECT_EQ(inner.key(), "particles.inner_radius");
-  EXPECT_TRUE(contains(inner.what(), "inner_radius only goes with lattice = \"polar\"")) << inner.what();
+  EXPECT_TRUE(contains(inner.what(), "inner_radius only goes with lattice = \"polar\""))
+      << inner.what();
 
-  const CaseError typo = errorOf(replaced(kRadialPiston, "lattice = \"polar\"", "lattice = \"polr\""));
+  const CaseError typo =
+      errorOf(replaced(kRadialPiston, "lattice = \"polar\"", "lattice = \"polr\""));
   EXPECT_EQ(typo.key(), "particles.lattice");
   EXPECT_TRUE(contains(typo.what(), "did you mean 'polar'?")) << typo.what();
-  const CaseError negative = errorOf(replaced(kRadialPiston, "inner_radius = 0.005", "inner_radius = -0.005"));
+  const CaseError negative =
+      errorOf(replaced(kRadialPiston, "inner_radius = 0.005", "inner_radius = -0.005"));
   EXPECT_EQ(negative.key(), "particles.inner_radius");
   EXPECT_TRUE(contains(negative.what(), "must be at least 0")) << negative.what();
-  const CaseError centre3 = errorOf(replaced(kRadialPiston, "center = [0.0, 0.0]\ninner", "center = [0.0, 0.0, 0.0]\ninner"));
+  const CaseError centre3 = errorOf(
+      replaced(kRadialPiston, "center = [0.0, 0.0]\ninner", "center = [0.0, 0.0, 0.0]\ninner"));
   EXPECT_EQ(centre3.key(), "particles.center");
-  EXPECT_TRUE(contains(centre3.what(), "expected 2 numbers (one per axis x, y), got 3")) << centre3.what();
+  EXPECT_TRUE(contains(centre3.what(), "expected 2 numbers (one per axis x, y), got 3"))
+      << centre3.what();
   // The default lattice is Cartesian and writes no lattice keys.
   EXPECT_EQ(readCaseText(kSod, "sod.toml").particles.lattice, LatticeKind::Cartesian);
   EXPECT_FALSE(contains(resolvedCaseToml(readCaseText(kSod, "sod.toml")), "lattice"));
