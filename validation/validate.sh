@@ -87,3 +87,20 @@ echo "== Piston problem, paper Figs. 1-2 (validation/piston)"
 "$undex" run cases/piston_cartesian.toml -o $out/piston_cartesian --quiet --threads 2 >/dev/null
 $py validation/piston/plot_piston.py $out/piston_cylindrical $out/piston_cartesian -o validation/piston/piston \
   | tee validation/piston/results.txt
+
+echo "== TNT slab, paper Figs. 3-4 (validation/tnt_slab)"
+{
+for f in mls conservative; do
+  for n in 100 200 500 1000 2000; do
+    dir=$out/tnt_${f}_$n
+    "$undex" run cases/tnt_slab.toml -o "$dir" --quiet --threads 2 \
+      --set particles.dx=$($py -c "print(0.1/$n)") --set solver.formulation=$f >/dev/null
+    echo "-- $f N = $n"
+    $py validation/tnt_slab/plot_tnt.py "$dir" -o "$dir/tnt.png" | grep -E "12.0 us|16.0 us|plateau"
+  done
+  cp "$out/tnt_${f}_1000/tnt.png" "validation/tnt_slab/tnt_${f}_1000.png"
+  $py validation/tnt_slab/plot_tnt.py $out/tnt_${f}_{100,200,500,1000,2000} --times 4e-6,8e-6,12e-6 \
+    -o "validation/tnt_slab/tnt_${f}_resolution.png" >/dev/null
+done
+} | tee validation/tnt_slab/results.txt
+echo "The pass/fail checks with their bounds: tests/validation/test_tnt_slab.cpp (coarse series N = 100-1000)."
