@@ -114,6 +114,9 @@ struct MaterialSpec {
   Eos eos;
   ViscositySpec viscosity;
   std::optional<DetonationSpec> detonation;  ///< JWL materials only
+  /// Cavitation model (DESIGN §2): the pressure never falls below this [Pa]; water that
+  /// is stretched cannot pull, so it cannot run away in tension beside expanding gas.
+  std::optional<double> pressureFloor;
 };
 
 /// An axis-aligned box filled with one material in one state. Later regions overwrite
@@ -157,6 +160,37 @@ struct RadialPistonSpec {
   VelocityProgram velocity;    ///< dR/dt [m/s]
 };
 
+/// Fictitious interface particles (DESIGN §2): a layer on the explosives' surfaces, carried
+/// by the MLS-interpolated velocity, repelling real particles within `range` with
+/// Monaghan's boundary force D[(r0/r)^n1 − (r0/r)^n2] x/r² (Monaghan 1994, J. Comput. Phys.
+/// 110:399, Eq. 4.3); they never enter the MLS sums.
+struct InterfaceSpec {
+  bool enabled = true;     ///< used when the case has an explosive next to another material
+  /// D [m²/s²]: the square of the relative speed it can stop, (100 m/s)². Much stronger
+  /// layers squeeze the pressureless unburnt explosive enough to start its volume burn
+  /// ahead of the detonation (seen at 1e6 where the cut-out leaves markers one-sided).
+  double strength = 1e4;
+  /// r0 in units of particles.dx: below the particles' initial distance from the surface
+  /// (0.5 dx), so the layer is inactive until a particle closes in on it.
+  double range = 0.4;
+  int n1 = 12, n2 = 4;     ///< exponents of the repulsion (Monaghan's)
+};
+
+/// Dropping water the shock cannot reach before the end (the paper's non-rectangular
+/// domain): a particle of `material` is kept only if some explosive particle, lit at t_l,
+/// could send a signal at `speed` to it by time.end + margin/speed.
+struct CutoutSpec {
+  std::string material;  ///< empty: no cut-out
+  double speed = 0.0;    ///< the fastest signal in it [m/s] (e.g. the water shock at the charge)
+  double margin = 0.0;   ///< extra distance kept [m]
+};
+
+/// Pressure gauges at fixed points: time histories in diagnostics/gauges.csv.
+struct GaugeSpec {
+  std::string name;
+  std::vector<double> position;
+};
+
 struct CaseSpec {
   std::string source;  ///< the case file's path, for messages
   std::string name;    ///< case name (the file stem unless `name` is given)
@@ -170,6 +204,9 @@ struct CaseSpec {
   /// boundaries[axis][side], side 0 = min face, 1 = max face.
   std::array<std::array<BoundarySpec, 2>, 3> boundaries{};
   std::optional<RadialPistonSpec> radialPiston;
+  InterfaceSpec interface;
+  CutoutSpec cutout;
+  std::vector<GaugeSpec> gauges;
 };
 
 /// Read, override and validate a case file. `overrides` are "dotted.key=VALUE" strings

@@ -229,7 +229,7 @@ std::vector<MaterialSpec> readMaterials(const TableReader& root, const ReadConte
                           "] holding eos and its parameters, got " + describeNode(node));
     }
     const TableReader m(*node.as_table(), mats.keyPath(name), ctx);
-    std::vector<std::string> allowed = {"eos", "viscosity", "detonation"};
+    std::vector<std::string> allowed = {"eos", "viscosity", "detonation", "pressure_floor"};
     if (!m.has("eos")) {
       // Catch a misspelt "eos" before reporting it missing.
       for (const auto& r : eosReaders())
@@ -242,10 +242,10 @@ std::vector<MaterialSpec> readMaterials(const TableReader& root, const ReadConte
       m.fail("eos", "unknown equation of state '" + eos + "' (known: " + join(eosNames()) + ")",
              suggestion(eos, eosNames()));
     }
-    allowed.resize(3);
+    allowed.resize(4);
     allowed.insert(allowed.end(), reader->keys.begin(), reader->keys.end());
     m.allowOnly(allowed, "for eos = \"" + eos + "\"");
-    MaterialSpec mat{name, reader->read(m), readViscosity(m), std::nullopt};
+    MaterialSpec mat{name, reader->read(m), readViscosity(m), std::nullopt, m.optionalNumber("pressure_floor")};
     if (const auto d = m.optionalTable("detonation")) {
       if (!std::holds_alternative<Jwl>(mat.eos))
         m.fail("detonation", "only a material with eos = \"jwl\" can detonate, got eos = \"" + eos + "\"");
@@ -436,6 +436,46 @@ void readBoundaries(const TableReader& root, CaseSpec& c) {
   }
 }
 
+/// [interface], [cutout], [[gauges]].
+void readExtras(const TableReader& root, CaseSpec& c) {
+  if (const auto t = root.optionalTable("interface")) {
+    t->allowOnly({"enabled", "strength", "range", "n1", "n2"});
+    c.interface.enabled = t->boolean("enabled", c.interface.enabled);
+    c.interface.strength = t->number("strength", c.interface.strength, Range::above(0.0));
+    c.interface.range = t->number("range", c.interface.range, Range::above(0.0));
+    c.interface.n1 = static_cast<int>(t->integer("n1", c.interface.n1, Range::atLeast(1.0)));
+    c.interface.n2 = static_cast<int>(t->integer("n2", c.interface.n2, Range::atLeast(1.0)));
+    if (c.interface.n2 >= c.interface.n1) t->fail("n2", "must be smaller than n1 (repulsive at short range)");
+  }
+  if (const auto t = root.optionalTable("cutout")) {
+    t->allowOnly({"material", "speed", "margin"});
+    c.cutout.material = t->requireString("material");
+    std::vector<std::string> names;
+    for (const auto& m : c.materials) names.push_back(m.name);
+    if (std::find(names.begin(), names.end(), c.cutout.material) == names.end())
+      t->fail("material", "unknown material '" + c.cutout.material + "' (defined: " + join(names) + ")",
+              suggestion(c.cutout.material, names));
+    c.cutout.speed = t->requireNumber("speed", Range::above(0.0));
+    c.cutout.margin = t->number("margin", 0.0, Range::atLeast(0.0));
+  }
+  if (const toml::node* node = root.find("gauges")) {
+    const toml::array* arr = node->as_array();
+    if (!arr) root.fail("gauges", "expected an array of tables ([[gauges]]), got " + describeNode(*node));
+    for (std::size_t i = 0; i < arr->size(); ++i) {
+      const toml::node& el = *arr->get(i);
+      if (!el.is_table()) root.failElement("gauges", i, "expected a table, got " + describeNode(el));
+      const TableReader t(*el.as_table(), elementPath("gauges", i), root.context());
+      t.allowOnly({"name", "position"});
+      GaugeSpec g;
+      g.name = t.string("name", fmt::format("gauge{}", i));
+      g.position = t.requireNumbers("position", c.geometry.min.size(), perAxis(c.geometry.type));
+      for (const auto& other : c.gauges)
+        if (other.name == g.name) t.fail("name", "a gauge of this name exists already");
+      c.gauges.push_back(g);
+    }
+  }
+}
+
 CaseSpec readCase(const std::string& text, const std::string& source,
                   const std::string& defaultName, const std::vector<std::string>& overrides) {
   toml::table table;
@@ -450,7 +490,7 @@ CaseSpec readCase(const std::string& text, const std::string& source,
 
   const TableReader root(table, "", ctx);
   root.allowOnly({"name", "geometry", "time", "output", "particles", "solver", "materials",
-                  "regions", "boundaries"});
+                  "regions", "boundaries", "interface", "cutout", "gauges"});
   CaseSpec c;
   c.source = source;
   c.name = root.string("name", defaultName);
@@ -463,6 +503,7 @@ CaseSpec readCase(const std::string& text, const std::string& source,
   c.materials = readMaterials(root, ctx, c.geometry);
   c.regions = readRegions(root, c.geometry, c.materials, ctx);
   readBoundaries(root, c);
+  readExtras(root, c);
   return c;
 }
 

@@ -133,6 +133,7 @@ std::string resolvedCaseToml(const CaseSpec& c) {
     viscosity.insert("beta", m.viscosity.beta);
     viscosity.insert("eta", m.viscosity.eta);
     material.insert("viscosity", std::move(viscosity));
+    if (m.pressureFloor) material.insert("pressure_floor", *m.pressureFloor);
     if (m.detonation) {
       const DetonationSpec& d = *m.detonation;
       toml::table det;
@@ -209,6 +210,31 @@ std::string resolvedCaseToml(const CaseSpec& c) {
     boundaries.insert("radial_piston", std::move(t));
   }
   root.insert("boundaries", std::move(boundaries));
+
+  toml::table iface;
+  iface.insert("enabled", c.interface.enabled);
+  iface.insert("strength", c.interface.strength);
+  iface.insert("range", c.interface.range);
+  iface.insert("n1", c.interface.n1);
+  iface.insert("n2", c.interface.n2);
+  root.insert("interface", std::move(iface));
+  if (!c.cutout.material.empty()) {
+    toml::table t;
+    t.insert("material", c.cutout.material);
+    t.insert("speed", c.cutout.speed);
+    t.insert("margin", c.cutout.margin);
+    root.insert("cutout", std::move(t));
+  }
+  if (!c.gauges.empty()) {
+    toml::array gauges;
+    for (const auto& g : c.gauges) {
+      toml::table t;
+      t.insert("name", g.name);
+      t.insert("position", toArray(g.position));
+      gauges.push_back(std::move(t));
+    }
+    root.insert("gauges", std::move(gauges));
+  }
 
   std::string header = "# Resolved case '" + c.name + "'";
   if (!c.source.empty()) header += " (from " + c.source + ")";

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <fstream>
 #include <map>
+#include <optional>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -13,6 +14,7 @@
 #include "core/version.hpp"
 #include "io/atomic_file.hpp"
 #include "io/progress.hpp"
+#include "io/diagnostics_writer.hpp"
 #include "io/snapshot_writer.hpp"
 #include "sim/simulation.hpp"
 
@@ -70,6 +72,11 @@ std::string infoTyped(const CaseSpec& c) {
   s += fmt::format("geometry    {}, dimension {}, alpha {}\n", geometryName(c.geometry.type), D,
                    radialIndex(c.geometry.type));
   s += fmt::format("particles   {} real, {} mirror at t = {:g} s\n", P.nReal, P.size() - P.nReal, c.time.start);
+  if (!c.cutout.material.empty())
+    s += fmt::format("cut-out     {} particles of '{}' dropped (unreachable by t = {:g} s at {:g} m/s), {} kept\n",
+                     sim.cutCount(), c.cutout.material, c.time.end, c.cutout.speed, P.nReal);
+  if (sim.interfaceLayer().size() > 0)
+    s += fmt::format("interface   {} fictitious particles on the explosive surface\n", sim.interfaceLayer().size());
   for (const auto& [m, n] : perMat)
     s += fmt::format("  {:<12} {:>10} ({})\n", c.materials[m].name, n, eosName(c.materials[m].eos));
   const double mem = bytesPerParticle<D>() * static_cast<double>(P.size());
@@ -119,9 +126,31 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
     }
   const std::vector<double> outTimes = snapshotTimes(c);
   std::size_t next = 0;
-  if (!outTimes.empty() && outTimes[0] <= c.time.start) {
+  std::optional<DiagnosticsWriter<D>> diag;
+  std::vector<std::array<double, D>> initialPositions;
+  if (!sim.explosives().empty()) {
+    MaterialClasses cls;
+    for (std::size_t k = 0; k < c.materials.size(); ++k) cls.explosive.push_back(c.materials[k].detonation.has_value());
+    diag.emplace(o.outDir, c, cls);
+    const auto& P0 = sim.particles();
+    initialPositions.resize(P0.nReal);
+    for (std::size_t i = 0; i < P0.nReal; ++i)
+      for (int k = 0; k < D; ++k) initialPositions[static_cast<std::size_t>(P0.id[i])][k] = P0.x[k][i];
+    log << fmt::format("interface markers {}, water particles cut out {}\n", sim.interfaceLayer().size(),
+                       sim.cutCount());
+  }
+  auto writeOutput = [&] {
     snaps.write(sim.particles(), sim.time());
-    log << fmt::format("snapshot {} at t = {:.6e} s\n", snaps.count() - 1, sim.time());
+    std::string extra;
+    if (diag) {
+      const MixingCounts m = diag->output(sim);
+      extra = fmt::format(", mixed water {}, mixed gas {}, interface gaps {}", m.mixedWater, m.mixedGas, m.gaps);
+    }
+    log << fmt::format("snapshot {} at t = {:.6e} s, step {}{}\n", snaps.count() - 1, sim.time(),
+                       sim.counters().steps, extra);
+  };
+  if (!outTimes.empty() && outTimes[0] <= c.time.start) {
+    writeOutput();
     ++next;
   }
 
@@ -136,10 +165,9 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
       }
       const double target = next < outTimes.size() ? std::min(outTimes[next], c.time.end) : c.time.end;
       const double dt = sim.step(target);
+      if (diag) diag->step(sim);
       if (next < outTimes.size() && sim.time() >= outTimes[next]) {
-        snaps.write(sim.particles(), sim.time());
-        log << fmt::format("snapshot {} at t = {:.6e} s, step {}\n", snaps.count() - 1, sim.time(),
-                           sim.counters().steps);
+        writeOutput();
         ++next;
       }
       progress.update(sim.counters().steps, sim.time(), dt, (sim.time() - c.time.start) / span, elapsed(),
@@ -151,6 +179,7 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
     log << "UNSTABLE: " << e.what() << "\n";
   }
   progress.finish();
+  if (diag) diag->finish(sim, initialPositions);
   const double wall = elapsed();
   const auto end = sim.conservation();
   const auto& cnt = sim.counters();
@@ -175,6 +204,8 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
   j["particle_steps_per_second"] =
       wall > 0 ? static_cast<double>(cnt.steps) * static_cast<double>(sim.particles().nReal) / wall : 0.0;
   j["mls_fallbacks"] = cnt.fallbacks;
+  j["interface_markers"] = sim.interfaceLayer().size();
+  j["particles_cut_out"] = sim.cutCount();
   j["wall_crossings"] = cnt.wallCrossings;
   j["snapshots"] = snaps.count();
   j["conservation"]["start"] = sumsJson(start);

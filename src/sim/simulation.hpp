@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "boundary/interface_layer.hpp"
 #include "boundary/mirror_walls.hpp"
 #include "boundary/radial_piston.hpp"
 #include "core/error.hpp"
@@ -96,9 +97,15 @@ class Simulation {
 
     P_ = makeParticles<D>(c, eos_, [this](const Vec<D>& x) { return !piston_ || !piston_->inside(x); });
     lightExplosives();
+    applyCutout();
+    for (const auto& m : c.materials)
+      pressureFloor_.push_back(m.pressureFloor ? *m.pressureFloor : -std::numeric_limits<double>::infinity());
+    seedInterface();
+    envelope_.assign(P_.nReal, Peak{});
     sortByCell();
     updateEos();
     evaluate();
+    if (!layer_.empty()) layer_.initialise(P_, cells_);
     dtFirst_ = stableTimeStep(P_, opt_.viscosity, limits_, burnSpeed_);
     checkState("initial state");
   }
@@ -115,6 +122,16 @@ class Simulation {
   double boundaryWork() const { return boundaryWork_; }
   const CaseSpec& spec() const { return case_; }
   const std::vector<ExplosiveInfo>& explosives() const { return explosives_; }
+  /// The largest pressure a particle has seen, when, and where it was then.
+  struct Peak {
+    double p = -std::numeric_limits<double>::infinity();
+    double t = 0.0;
+    Vec<D> x{};
+  };
+  const std::vector<Peak>& envelope() const { return envelope_; }  ///< indexed by particle id
+  const InterfaceLayer<D>& interfaceLayer() const { return layer_; }
+  const CellList<D>& cells() const { return cells_; }
+  std::size_t cutCount() const { return cutCount_; }
   /// Chemical energy released so far, Σ m F e0 over the explosives [J] (per unit area in
   /// 1D planar, per unit length in 2D Cartesian).
   double chemicalEnergyReleased() const {
@@ -131,10 +148,28 @@ class Simulation {
   double step(double tTarget) {
     double dt = stableTimeStep(P_, opt_.viscosity, limits_, burnSpeed_);
     if (case_.time.dtMax > 0.0) dt = std::min(dt, case_.time.dtMax);
-    if (!(dt >= case_.time.dtCollapse * dtFirst_))
-      throw InstabilityError(fmt::format("time step collapsed to {:.3e} s at t = {:.6e} s, step {} "
-                                         "(first step {:.3e} s, limit time.dt_collapse = {:g})",
-                                         dt, t_, counters_.steps, dtFirst_, case_.time.dtCollapse));
+    if (!(dt >= case_.time.dtCollapse * dtFirst_)) {
+      // Name the particle that sets the step, for the diagnostic.
+      std::size_t worst = 0;
+      double worstDt = INFINITY;
+      for (std::size_t i = 0; i < P_.nReal; ++i) {
+        double a2 = 0.0;
+        for (int k = 0; k < D; ++k) a2 += P_.a[k][i] * P_.a[k][i];
+        const double dti = std::min(P_.h[i] / (P_.c[i] + 1e-300), a2 > 0 ? std::sqrt(P_.h[i] / std::sqrt(a2)) : INFINITY);
+        if (dti < worstDt) worstDt = dti, worst = i;
+      }
+      std::string pos;
+      for (int k = 0; k < D; ++k) pos += fmt::format("{}{:.6g}", k ? ", " : "", P_.x[k][worst]);
+      double a2 = 0.0;
+      for (int k = 0; k < D; ++k) a2 += P_.a[k][worst] * P_.a[k][worst];
+      throw InstabilityError(fmt::format(
+          "time step collapsed to {:.3e} s at t = {:.6e} s, step {} (first step {:.3e} s, limit "
+          "time.dt_collapse = {:g}); it is set by particle {} (material '{}') at ({}): h = {:.3g} m, c = {:.4g} m/s, "
+          "|a| = {:.3g} m/s², rho = {:.4g}, p = {:.4g}",
+          dt, t_, counters_.steps, dtFirst_, case_.time.dtCollapse, P_.id[worst],
+          case_.materials[static_cast<std::size_t>(P_.mat[worst])].name, pos, P_.h[worst], P_.c[worst],
+          std::sqrt(a2), P_.rho[worst], P_.p[worst]));
+    }
     bool reaches = false;
     if (t_ + dt >= tTarget) {
       dt = tTarget - t_;
@@ -156,7 +191,9 @@ class Simulation {
     boundaryWork_ += 0.5 * dt * (powerBefore + boundaryPower_);
     integrator_.finalKick(P_, dt);
     updateEos();
+    if (!layer_.empty()) layer_.advect(P_, cells_, dt);
     t_ = tNew;
+    updateEnvelope();
     ++counters_.steps;
     dtLast_ = dt;
     checkState("after the step");
@@ -174,7 +211,7 @@ class Simulation {
     for (long li = 0; li < n; ++li) {
       const auto i = static_cast<std::size_t>(li);
       const Eos& eos = eos_[static_cast<std::size_t>(P_.mat[i])];
-      P_.p[i] = P_.burn[i] * pressure(eos, P_.rho[i], P_.e[i]);
+      P_.p[i] = std::max(P_.burn[i] * pressure(eos, P_.rho[i], P_.e[i]), pressureFloor_[static_cast<std::size_t>(P_.mat[i])]);
       P_.c[i] = soundSpeed(eos, P_.rho[i], P_.e[i]);
     }
   }
@@ -229,6 +266,153 @@ class Simulation {
     counters_.fallbacks += st.fallbacks;
     boundaryPower_ = 0.0;
     for (std::size_t i = 0; i < P_.nReal; ++i) boundaryPower_ += P_.boundaryPower[i];
+    if (!layer_.empty()) boundaryPower_ += layer_.addForce(P_);
+  }
+
+  /// Drop particles of the cut-out material that no signal from the explosive, lit at its
+  /// lighting time and travelling at cutout.speed, can reach by time.end (+ margin).
+  void applyCutout() {
+    const CutoutSpec& cut = case_.cutout;
+    if (cut.material.empty()) return;
+    int mat = -1;
+    for (std::size_t k = 0; k < case_.materials.size(); ++k)
+      if (case_.materials[k].name == cut.material) mat = static_cast<int>(k);
+    std::vector<std::size_t> sources;
+    for (std::size_t i = 0; i < P_.nReal; ++i)
+      if (burnOf_[static_cast<std::size_t>(P_.mat[i])] >= 0) sources.push_back(i);
+    const double horizon = case_.time.end + cut.margin / cut.speed;
+    std::vector<std::size_t> keep;
+    for (std::size_t i = 0; i < P_.nReal; ++i) {
+      bool reach = P_.mat[i] != mat || sources.empty();
+      for (std::size_t s = 0; !reach && s < sources.size(); ++s) {
+        const std::size_t j = sources[s];
+        double d2 = 0.0;
+        for (int k = 0; k < D; ++k) d2 += (P_.x[k][i] - P_.x[k][j]) * (P_.x[k][i] - P_.x[k][j]);
+        reach = P_.tLight[j] + std::sqrt(d2) / cut.speed <= horizon;
+      }
+      if (reach) keep.push_back(i);
+    }
+    cutCount_ = P_.nReal - keep.size();
+    if (cutCount_ == 0) return;
+    Particles<D> Q;
+    Q.resizeState(keep.size());
+    for (std::size_t s = 0; s < keep.size(); ++s) {
+      const std::size_t i = keep[s];
+      for (int k = 0; k < D; ++k) {
+        Q.x[k][s] = P_.x[k][i];
+        Q.v[k][s] = P_.v[k][i];
+      }
+      Q.m[s] = P_.m[i];
+      Q.rho[s] = P_.rho[i];
+      Q.e[s] = P_.e[i];
+      Q.h[s] = P_.h[i];
+      Q.p[s] = P_.p[i];
+      Q.c[s] = P_.c[i];
+      Q.mat[s] = P_.mat[i];
+      Q.id[s] = static_cast<std::int64_t>(s);
+      Q.burn[s] = P_.burn[i];
+      Q.tLight[s] = P_.tLight[i];
+    }
+    Q.nReal = keep.size();
+    Q.resizeDerivatives();
+    P_ = std::move(Q);
+  }
+
+  /// Lay the interface markers on the faces of the explosives' regions that face another
+  /// material: faces inside the domain (not on its boundary or the axis), dx apart, with
+  /// the corners where two such faces meet.
+  void seedInterface() {
+    // Without the repulsion (interface.enabled = false) the markers still ride with the
+    // flow, as passive tracers of the boundary, so that mixing can be measured either way.
+    if (explosives_.empty() || explosives_.size() == case_.materials.size()) return;
+    const double dx = case_.particles.dx;
+    const auto& g = case_.geometry;
+    std::vector<Vec<D>> sites;
+    for (const auto& r : case_.regions) {
+      const int m = static_cast<int>(std::find_if(case_.materials.begin(), case_.materials.end(),
+                                                  [&](const auto& mm) { return mm.name == r.material; }) -
+                                     case_.materials.begin());
+      if (burnOf_[static_cast<std::size_t>(m)] < 0) continue;
+      auto interior = [&](int k, int side) {
+        const double x = side == 0 ? r.boxMin[k] : r.boxMax[k];
+        const double tol = 1e-9 * (g.max[k] - g.min[k]);
+        return x > g.min[k] + tol && x < g.max[k] - tol;
+      };
+      for (int k = 0; k < D; ++k)
+        for (int side = 0; side < 2; ++side) {
+          if (!interior(k, side)) continue;
+          const double xk = side == 0 ? r.boxMin[k] : r.boxMax[k];
+          if constexpr (D == 1) {
+            sites.push_back(Vec<D>{{xk}});
+          } else {
+            // A grid on the face over the other axes, clipped to the domain.
+            std::array<long, D> count{};
+            std::array<double, D> lo{}, step{};
+            long total = 1;
+            for (int b = 0; b < D; ++b) {
+              if (b == k) {
+                count[b] = 1;
+                continue;
+              }
+              lo[b] = std::max(r.boxMin[b], g.min[b]);
+              const double hi = std::min(r.boxMax[b], g.max[b]);
+              count[b] = std::max(1L, std::lround((hi - lo[b]) / dx));
+              step[b] = (hi - lo[b]) / static_cast<double>(count[b]);
+              total *= count[b];
+            }
+            for (long lin = 0; lin < total; ++lin) {
+              long rem = lin;
+              Vec<D> x;
+              for (int b = 0; b < D; ++b) {
+                if (b == k) {
+                  x[b] = xk;
+                  continue;
+                }
+                x[b] = lo[b] + (static_cast<double>(rem % count[b]) + 0.5) * step[b];
+                rem /= count[b];
+              }
+              sites.push_back(x);
+            }
+            if constexpr (D == 2) {  // corners with the other axis' interior faces
+              const int b = 1 - k;
+              for (int sb = 0; sb < 2; ++sb)
+                if (interior(b, sb) && k == 0) {
+                  Vec<D> x;
+                  x[k] = xk;
+                  x[b] = sb == 0 ? r.boxMin[b] : r.boxMax[b];
+                  sites.push_back(x);
+                }
+            }
+          }
+        }
+    }
+    if constexpr (D == 2) {
+      // Polygon order: by angle about the centre of the explosive's boxes, so the markers
+      // trace its outline (closed across the axis in axisymmetric runs).
+      Vec<D> centre{};
+      for (const auto& x : sites) centre += x;
+      centre *= 1.0 / static_cast<double>(std::max<std::size_t>(1, sites.size()));
+      std::sort(sites.begin(), sites.end(), [&](const Vec<D>& a, const Vec<D>& b) {
+        return std::atan2(a[1] - centre[1], a[0] - centre[0]) < std::atan2(b[1] - centre[1], b[0] - centre[0]);
+      });
+    }
+    typename InterfaceLayer<D>::Params p;
+    p.strength = case_.interface.enabled ? case_.interface.strength : 0.0;
+    p.range = case_.interface.range * dx;
+    p.n1 = case_.interface.n1;
+    p.n2 = case_.interface.n2;
+    layer_ = InterfaceLayer<D>(std::move(sites), p);
+  }
+
+  /// Largest pressure each real particle has seen, when and where.
+  void updateEnvelope() {
+    for (std::size_t i = 0; i < P_.nReal; ++i) {
+      Peak& pk = envelope_[static_cast<std::size_t>(P_.id[i])];
+      if (P_.p[i] <= pk.p) continue;
+      pk.p = P_.p[i];
+      pk.t = t_;
+      for (int k = 0; k < D; ++k) pk.x[k] = P_.x[k][i];
+    }
   }
 
   /// Re-order the real particles by cell so that neighbours sit close in memory.
@@ -294,6 +478,10 @@ class Simulation {
   TimeStepLimits limits_;
   MirrorWalls<D> walls_;
   std::optional<RadialPiston<D>> piston_;
+  InterfaceLayer<D> layer_;
+  std::vector<double> pressureFloor_;  ///< per material, −∞ where none
+  std::vector<Peak> envelope_;
+  std::size_t cutCount_ = 0;
   double boundaryPower_ = 0.0, boundaryWork_ = 0.0;
   Particles<D> P_;
   CellList<D> cells_;

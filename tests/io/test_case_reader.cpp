@@ -952,5 +952,316 @@ TEST(CaseReader, PolarLatticeIsForCartesian2dOnly) {
   EXPECT_FALSE(contains(resolvedCaseToml(readCaseText(kSod, "sod.toml")), "lattice"));
 }
 
+
+// ---- Explosives: [materials.X.detonation], pressure_floor, unburnt regions, [interface],
+// [cutout], [[gauges]] (docs/case-file.md, "Explosives").
+
+// A TNT block in water, 2D: a programmed burn lit by a plane and a point.
+const std::string kCharge = R"(name = "charge"
+[geometry]
+type = "cartesian-2d"
+min = [0.0, 0.0]
+max = [0.04, 0.04]
+[time]
+end = 1e-6
+[particles]
+dx = 0.002
+[materials.water]
+eos = "mie-gruneisen"
+pressure_floor = 0.0
+[materials.tnt]
+eos = "jwl"
+rho0 = 1630.0
+A = 371.2e9
+B = 3.231e9
+R1 = 4.15
+R2 = 0.95
+omega = 0.30
+e0 = 4294478.5
+[materials.tnt.detonation]
+model = "programmed"
+velocity = 6930.0
+cj_pressure = 21e9
+width = 2.0
+[[materials.tnt.detonation.initiators]]
+type = "plane"
+point = [0.0, 0.0]
+normal = [0.0, 2.0]
+time = 1e-7
+[[materials.tnt.detonation.initiators]]
+type = "point"
+point = [0.01, 0.01]
+[[regions]]
+material = "water"
+min = [0.0, 0.0]
+max = [0.04, 0.04]
+density = 1000.0
+pressure = 101325.0
+[[regions]]
+material = "tnt"
+min = [0.0, 0.0]
+max = [0.01, 0.02]
+density = 1630.0
+[interface]
+strength = 4e6
+range = 0.6
+n1 = 8
+n2 = 2
+[cutout]
+material = "water"
+speed = 2000.0
+margin = 0.001
+[[gauges]]
+name = "near"
+position = [0.015, 0.01]
+[[gauges]]
+position = [0.03, 0.01]
+)";
+
+/// kCharge without its two initiators.
+std::string withoutInitiators(const std::string& text) {
+  const auto from = text.find("[[materials.tnt.detonation.initiators]]");
+  const auto to = text.find("[[regions]]");
+  return text.substr(0, from) + text.substr(to);
+}
+
+TEST(CaseReader, DetonationWithAPlaneAndAPointInitiatorReadsAndRoundTrips) {
+  const CaseSpec c = readCaseText(kCharge, "charge.toml");
+  ASSERT_EQ(c.materials.size(), 2u);
+  const MaterialSpec& tnt = c.materials[0];  // materials are listed by name
+  const MaterialSpec& water = c.materials[1];
+  ASSERT_EQ(tnt.name, "tnt");
+  ASSERT_EQ(water.name, "water");
+  EXPECT_FALSE(water.detonation.has_value());
+  ASSERT_TRUE(water.pressureFloor.has_value());
+  EXPECT_EQ(*water.pressureFloor, 0.0);
+  EXPECT_FALSE(tnt.pressureFloor.has_value());
+  ASSERT_TRUE(tnt.detonation.has_value());
+  const DetonationSpec& d = *tnt.detonation;
+  EXPECT_EQ(d.model, BurnModel::Programmed);
+  EXPECT_EQ(d.velocity, 6930.0);
+  EXPECT_EQ(d.cjPressure, 21e9);
+  EXPECT_EQ(d.width, 2.0);
+  ASSERT_EQ(d.initiators.size(), 2u);
+  EXPECT_EQ(d.initiators[0].kind, InitiatorSpec::Kind::Plane);
+  EXPECT_EQ(d.initiators[0].point, (std::vector<double>{0.0, 0.0}));
+  EXPECT_EQ(d.initiators[0].direction, (std::vector<double>{0.0, 1.0}));  // normalised
+  EXPECT_EQ(d.initiators[0].time, 1e-7);
+  EXPECT_EQ(d.initiators[1].kind, InitiatorSpec::Kind::Point);
+  EXPECT_EQ(d.initiators[1].point, (std::vector<double>{0.01, 0.01}));
+  EXPECT_TRUE(d.initiators[1].direction.empty());
+  EXPECT_EQ(d.initiators[1].time, 0.0);  // default
+  EXPECT_TRUE(c.interface.enabled);
+  EXPECT_EQ(c.interface.strength, 4e6);
+  EXPECT_EQ(c.interface.range, 0.6);
+  EXPECT_EQ(c.interface.n1, 8);
+  EXPECT_EQ(c.interface.n2, 2);
+  EXPECT_EQ(c.cutout.material, "water");
+  EXPECT_EQ(c.cutout.speed, 2000.0);
+  EXPECT_EQ(c.cutout.margin, 0.001);
+  ASSERT_EQ(c.gauges.size(), 2u);
+  EXPECT_EQ(c.gauges[0].name, "near");
+  EXPECT_EQ(c.gauges[0].position, (std::vector<double>{0.015, 0.01}));
+  EXPECT_EQ(c.gauges[1].name, "gauge1");  // default: gauge<index>
+
+  const CaseSpec b = pistonRoundTrip(kCharge, "charge.toml");
+  ASSERT_TRUE(b.materials[0].detonation.has_value());
+  const DetonationSpec& e = *b.materials[0].detonation;
+  EXPECT_EQ(e.model, d.model);
+  EXPECT_EQ(e.velocity, d.velocity);
+  EXPECT_EQ(e.cjPressure, d.cjPressure);
+  EXPECT_EQ(e.width, d.width);
+  ASSERT_EQ(e.initiators.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(e.initiators[k].kind, d.initiators[k].kind) << k;
+    EXPECT_EQ(e.initiators[k].point, d.initiators[k].point) << k;
+    EXPECT_EQ(e.initiators[k].direction, d.initiators[k].direction) << k;
+    EXPECT_EQ(e.initiators[k].time, d.initiators[k].time) << k;
+  }
+  EXPECT_EQ(b.materials[1].pressureFloor, water.pressureFloor);
+  EXPECT_FALSE(b.materials[0].pressureFloor.has_value());
+  EXPECT_EQ(b.regions[1].energy, c.regions[1].energy);
+  EXPECT_FALSE(b.regions[1].pressure.has_value());
+  EXPECT_EQ(b.interface.strength, 4e6);
+  EXPECT_EQ(b.interface.range, 0.6);
+  EXPECT_EQ(b.interface.n1, 8);
+  EXPECT_EQ(b.interface.n2, 2);
+  EXPECT_EQ(b.cutout.material, "water");
+  EXPECT_EQ(b.cutout.speed, 2000.0);
+  EXPECT_EQ(b.cutout.margin, 0.001);
+  ASSERT_EQ(b.gauges.size(), 2u);
+  EXPECT_EQ(b.gauges[1].name, "gauge1");
+  EXPECT_EQ(b.gauges[1].position, c.gauges[1].position);
+
+  // The other kinds, with their defaults: max model, width 1, D from the constants.
+  const std::string line = replaced(
+      replaced(replaced(kCharge, "model = \"programmed\"\nvelocity = 6930.0\ncj_pressure = 21e9\nwidth = 2.0\n", ""),
+               "type = \"point\"\n", "type = \"line\"\ndirection = [3.0, 4.0]\n"),
+      "normal = [0.0, 2.0]", "normal = [0.0, -1.0]");
+  const CaseSpec l = pistonRoundTrip(line, "charge.toml");
+  const DetonationSpec& ld = *l.materials[0].detonation;
+  EXPECT_EQ(ld.model, BurnModel::Max);
+  EXPECT_FALSE(ld.velocity.has_value());
+  EXPECT_FALSE(ld.cjPressure.has_value());
+  EXPECT_EQ(ld.width, 1.0);
+  EXPECT_EQ(ld.initiators[0].direction, (std::vector<double>{0.0, -1.0}));
+  EXPECT_EQ(ld.initiators[1].kind, InitiatorSpec::Kind::Line);
+  EXPECT_NEAR(ld.initiators[1].direction[0], 0.6, 1e-15);
+  EXPECT_NEAR(ld.initiators[1].direction[1], 0.8, 1e-15);
+}
+
+TEST(CaseReader, ExplosiveRegionWithoutPressureOrEnergyStartsAtE0) {
+  const CaseSpec c = readCaseText(kCharge, "charge.toml");
+  ASSERT_EQ(c.regions.size(), 2u);
+  EXPECT_FALSE(c.regions[1].pressure.has_value());
+  ASSERT_TRUE(c.regions[1].energy.has_value());
+  EXPECT_EQ(*c.regions[1].energy, 4294478.5);  // e0 of [materials.tnt]
+  EXPECT_EQ(*c.regions[1].energy, std::get<Jwl>(c.materials[0].eos).e0);
+  // An energy that is given is kept.
+  const CaseSpec g = readCaseText(replaced(kCharge, "density = 1630.0\n", "density = 1630.0\nenergy = 1e6\n"),
+                                  "charge.toml");
+  EXPECT_EQ(g.regions[1].energy, 1e6);
+  // Without a detonation table a JWL region of products still needs one of them.
+  const std::string products = replaced(withoutInitiators(kCharge), "[materials.tnt.detonation]\nmodel = \"programmed\"\n"
+                                                                    "velocity = 6930.0\ncj_pressure = 21e9\nwidth = 2.0\n",
+                                        "");
+  const CaseError e = errorOf(products);
+  EXPECT_EQ(e.key(), "regions[1].pressure");
+  EXPECT_TRUE(contains(e.what(), "missing: exactly one of pressure [Pa] and energy [J/kg]")) << e.what();
+}
+
+TEST(CaseReader, DetonationErrorsNameTheKey) {
+  // Only JWL products detonate.
+  const std::string water =
+      replaced(kCharge, "pressure_floor = 0.0\n", "pressure_floor = 0.0\n[materials.water.detonation]\nvelocity = 1500.0\n");
+  const CaseError nonJwl = errorOf(water);
+  EXPECT_EQ(nonJwl.key(), "materials.water.detonation");
+  EXPECT_EQ(nonJwl.line(), lineAt(water, "[materials.water.detonation]"));
+  EXPECT_EQ(nonJwl.reason(), "only a material with eos = \"jwl\" can detonate, got eos = \"mie-gruneisen\"");
+
+  // The programmed (and the default max) burn needs an initiator; the volume burn does not.
+  const std::string none = withoutInitiators(kCharge);
+  const CaseError missing = errorOf(none);
+  EXPECT_EQ(missing.key(), "materials.tnt.detonation.initiators");
+  EXPECT_EQ(missing.line(), lineAt(none, "[materials.tnt.detonation]"));
+  EXPECT_TRUE(contains(missing.what(), "missing: a detonation needs at least one [[...detonation.initiators]]"))
+      << missing.what();
+  EXPECT_EQ(errorOf(replaced(none, "model = \"programmed\"", "model = \"max\"")).key(),
+            "materials.tnt.detonation.initiators");
+  const CaseError empty = errorOf(replaced(none, "width = 2.0\n", "width = 2.0\ninitiators = []\n"));
+  EXPECT_EQ(empty.key(), "materials.tnt.detonation.initiators");
+  EXPECT_TRUE(contains(empty.what(), "at least one initiator is needed")) << empty.what();
+  const CaseSpec volume = readCaseText(replaced(none, "model = \"programmed\"", "model = \"volume\""), "charge.toml");
+  EXPECT_EQ(volume.materials[0].detonation->model, BurnModel::Volume);
+  EXPECT_TRUE(volume.materials[0].detonation->initiators.empty());
+
+  // A point has no direction.
+  const std::string pointNormal = replaced(kCharge, "type = \"point\"\n", "type = \"point\"\nnormal = [1.0, 0.0]\n");
+  const CaseError pn = errorOf(pointNormal);
+  EXPECT_EQ(pn.key(), "materials.tnt.detonation.initiators[1].normal");
+  EXPECT_EQ(pn.line(), lineAt(pointNormal, "normal = [1.0, 0.0]"));
+  EXPECT_TRUE(contains(pn.what(), "not for an initiator of type 'point'")) << pn.what();
+  const CaseError pd =
+      errorOf(replaced(kCharge, "type = \"point\"\n", "type = \"point\"\ndirection = [1.0, 0.0]\n"));
+  EXPECT_EQ(pd.key(), "materials.tnt.detonation.initiators[1].direction");
+  EXPECT_TRUE(contains(pd.what(), "a point initiator has no direction")) << pd.what();
+  // A plane has a normal, not a direction.
+  const CaseError planeDir = errorOf(replaced(kCharge, "normal = [0.0, 2.0]", "direction = [0.0, 2.0]"));
+  EXPECT_EQ(planeDir.key(), "materials.tnt.detonation.initiators[0].direction");
+  EXPECT_TRUE(contains(planeDir.what(), "not for an initiator of type 'plane'")) << planeDir.what();
+
+  // The zero normal, and one of the wrong length.
+  const std::string zero = replaced(kCharge, "normal = [0.0, 2.0]", "normal = [0.0, 0.0]");
+  const CaseError z = errorOf(zero);
+  EXPECT_EQ(z.key(), "materials.tnt.detonation.initiators[0].normal");
+  EXPECT_EQ(z.line(), lineAt(zero, "normal = [0.0, 0.0]"));
+  EXPECT_EQ(z.reason(), "must not be the zero vector");
+  const CaseError len = errorOf(replaced(kCharge, "normal = [0.0, 2.0]", "normal = [1.0]"));
+  EXPECT_EQ(len.key(), "materials.tnt.detonation.initiators[0].normal");
+  EXPECT_TRUE(contains(len.what(), "expected 2 numbers (one per axis x, y), got 1")) << len.what();
+  const CaseError line = errorOf(replaced(kCharge, "type = \"point\"\n", "type = \"line\"\n"));
+  EXPECT_EQ(line.key(), "materials.tnt.detonation.initiators[1].direction");
+  EXPECT_TRUE(contains(line.what(), "missing required key")) << line.what();
+
+  // An unknown model or initiator type, with a suggestion.
+  const std::string model = replaced(kCharge, "model = \"programmed\"", "model = \"volum\"");
+  const CaseError m = errorOf(model);
+  EXPECT_EQ(m.key(), "materials.tnt.detonation.model");
+  EXPECT_EQ(m.line(), lineAt(model, "model = \"volum\""));
+  EXPECT_TRUE(contains(m.what(), "unknown value 'volum' (allowed: max, programmed, volume) (did you mean 'volume'?)"))
+      << m.what();
+  const CaseError type = errorOf(replaced(kCharge, "type = \"plane\"", "type = \"plan\""));
+  EXPECT_EQ(type.key(), "materials.tnt.detonation.initiators[0].type");
+  EXPECT_TRUE(contains(type.what(), "did you mean 'plane'?")) << type.what();
+
+  // Ranges and unknown keys.
+  const CaseError width = errorOf(replaced(kCharge, "width = 2.0", "width = 0.0"));
+  EXPECT_EQ(width.key(), "materials.tnt.detonation.width");
+  EXPECT_TRUE(contains(width.what(), "must be greater than 0, got 0")) << width.what();
+  const CaseError speed = errorOf(replaced(kCharge, "velocity = 6930.0", "velocity = -6930.0"));
+  EXPECT_EQ(speed.key(), "materials.tnt.detonation.velocity");
+  const CaseError typo = errorOf(replaced(kCharge, "cj_pressure = 21e9", "cj_presure = 21e9"));
+  EXPECT_EQ(typo.key(), "materials.tnt.detonation.cj_presure");
+  EXPECT_TRUE(contains(typo.what(), "did you mean 'cj_pressure'?")) << typo.what();
+  const CaseError floorTypo = errorOf(replaced(kCharge, "pressure_floor = 0.0", "pressure_flor = 0.0"));
+  EXPECT_EQ(floorTypo.key(), "materials.water.pressure_flor");
+  EXPECT_TRUE(contains(floorTypo.what(), "did you mean 'pressure_floor'?")) << floorTypo.what();
+
+  // An unburnt explosive has no pressure.
+  const std::string pressure = replaced(kCharge, "density = 1630.0\n", "density = 1630.0\npressure = 1e5\n");
+  const CaseError p = errorOf(pressure);
+  EXPECT_EQ(p.key(), "regions[1].pressure");
+  EXPECT_EQ(p.line(), lineAt(pressure, "pressure = 1e5"));
+  EXPECT_TRUE(contains(p.what(), "unburnt explosive 'tnt' has no pressure until it burns")) << p.what();
+}
+
+TEST(CaseReader, InterfaceCutoutAndGaugeErrorsNameTheKey) {
+  // Defaults when the tables are left out: those of InterfaceSpec (documented in
+  // docs/case-file.md), with n2 < n1 so that the default layer repels.
+  const CaseSpec sod = readCaseText(kSod, "sod.toml");
+  const InterfaceSpec defaults;
+  EXPECT_TRUE(sod.interface.enabled);
+  EXPECT_EQ(sod.interface.strength, defaults.strength);
+  EXPECT_EQ(sod.interface.range, defaults.range);
+  EXPECT_EQ(sod.interface.n1, 12);
+  EXPECT_EQ(sod.interface.n2, 4);
+  EXPECT_LE(sod.interface.range, 0.5);  // at most dx/2, the particles' initial distance: no force at the start
+  EXPECT_TRUE(sod.cutout.material.empty());
+  EXPECT_TRUE(sod.gauges.empty());
+
+  const std::string cut = replaced(kCharge, "material = \"water\"\nspeed", "material = \"watr\"\nspeed");
+  const CaseError c = errorOf(cut);
+  EXPECT_EQ(c.key(), "cutout.material");
+  EXPECT_EQ(c.line(), lineAt(cut, "material = \"watr\""));
+  EXPECT_TRUE(contains(c.what(), "unknown material 'watr' (defined: tnt, water) (did you mean 'water'?)")) << c.what();
+  const CaseError noSpeed = errorOf(replaced(kCharge, "speed = 2000.0\n", ""));
+  EXPECT_EQ(noSpeed.key(), "cutout.speed");
+  EXPECT_TRUE(contains(noSpeed.what(), "missing required key in [cutout]")) << noSpeed.what();
+
+  const std::string n2 = replaced(kCharge, "n2 = 2", "n2 = 8");
+  const CaseError i = errorOf(n2);
+  EXPECT_EQ(i.key(), "interface.n2");
+  EXPECT_EQ(i.line(), lineAt(n2, "n2 = 8"));
+  EXPECT_EQ(i.reason(), "must be smaller than n1 (repulsive at short range)");
+  // Also against the default n1 = 12.
+  EXPECT_EQ(errorOf(replaced(kCharge, "n1 = 8\nn2 = 2", "n2 = 12")).key(), "interface.n2");
+  EXPECT_EQ(errorOf(replaced(kCharge, "n1 = 8", "n1 = 8.5")).key(), "interface.n1");
+
+  const std::string shortPos = replaced(kCharge, "position = [0.015, 0.01]", "position = [0.015]");
+  const CaseError g = errorOf(shortPos);
+  EXPECT_EQ(g.key(), "gauges[0].position");
+  EXPECT_EQ(g.line(), lineAt(shortPos, "position = [0.015]"));
+  EXPECT_TRUE(contains(g.what(), "expected 2 numbers (one per axis x, y), got 1")) << g.what();
+
+  const std::string dup =
+      replaced(kCharge, "[[gauges]]\nposition = [0.03", "[[gauges]]\nname = \"near\"\nposition = [0.03");
+  const CaseError d = errorOf(dup);
+  EXPECT_EQ(d.key(), "gauges[1].name");
+  EXPECT_EQ(d.line(), lineAt(dup, "name = \"near\"", dup.rfind("[[gauges]]")));
+  EXPECT_EQ(d.reason(), "a gauge of this name exists already");
+  // A typed name that equals a later default name is a duplicate too.
+  EXPECT_EQ(errorOf(replaced(kCharge, "name = \"near\"", "name = \"gauge1\"")).key(), "gauges[1].name");
+}
+
 }  // namespace
 }  // namespace undex

@@ -1,0 +1,133 @@
+// What an underwater-explosion run measures at each output: the water shock front, the
+// detonation front, mixing and gaps at the gas-water interface, gauge pressures.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <vector>
+
+#include "boundary/interface_layer.hpp"
+#include "core/particles.hpp"
+#include "kernel/cubic_spline.hpp"
+#include "neighbors/cell_list.hpp"
+
+namespace undex {
+
+/// Classifies materials for the diagnostics: explosives (products) against the rest.
+struct MaterialClasses {
+  std::vector<bool> explosive;  ///< per material
+};
+
+struct FrontPoint {
+  double along, across, p;  ///< z (last axis), r (first axis), pressure
+};
+
+/// The underwater shock front: per bin of width `bin` along the last axis, the
+/// non-explosive particle of largest pressure (bins whose largest pressure is below pMin
+/// are left out). In 1D: the one particle of largest pressure.
+template <int D>
+std::vector<FrontPoint> shockFront(const Particles<D>& P, const MaterialClasses& cls, double bin, double pMin) {
+  std::map<long, FrontPoint> best;
+  for (std::size_t i = 0; i < P.nReal; ++i) {
+    if (cls.explosive[static_cast<std::size_t>(P.mat[i])] || P.p[i] < pMin) continue;
+    const double along = P.x[D - 1][i];
+    const long b = D == 1 ? 0 : static_cast<long>(std::floor(along / bin));
+    auto it = best.find(b);
+    if (it == best.end() || P.p[i] > it->second.p) best[b] = {along, P.x[0][i], P.p[i]};
+  }
+  std::vector<FrontPoint> out;
+  for (const auto& [b, f] : best) out.push_back(f);
+  return out;
+}
+
+/// The detonation front: the largest coordinate along the last axis of an explosive
+/// particle with burn fraction ≥ ½ (−∞ before any has burnt half).
+template <int D>
+double detonationFront(const Particles<D>& P, const MaterialClasses& cls) {
+  double z = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < P.nReal; ++i)
+    if (cls.explosive[static_cast<std::size_t>(P.mat[i])] && P.burn[i] >= 0.5) z = std::max(z, P.x[D - 1][i]);
+  return z;
+}
+
+struct MixingCounts {
+  std::size_t mixedWater = 0;  ///< non-explosive particles inside the gas region
+  std::size_t mixedGas = 0;    ///< explosive particles outside the gas region
+  std::size_t gaps = 0;        ///< interface markers across which the two sides no longer touch
+};
+
+/// Whether x lies inside the closed polygon through `poly` (even–odd rule).
+template <int D>
+bool insidePolygon(const std::vector<Vec<D>>& poly, const Vec<D>& x) {
+  bool in = false;
+  for (std::size_t a = 0, b = poly.size() - 1; a < poly.size(); b = a++) {
+    const auto& pa = poly[a];
+    const auto& pb = poly[b];
+    if ((pa[1] > x[1]) != (pb[1] > x[1]) && x[0] < (pb[0] - pa[0]) * (x[1] - pa[1]) / (pb[1] - pa[1]) + pa[0])
+      in = !in;
+  }
+  return in;
+}
+
+/// Mixing (2D): the gas region is the polygon through the interface markers in their
+/// order (closed across the axis, r = 0, in axisymmetric runs: its ends are joined to the
+/// axis); a non-explosive particle inside it, or an explosive particle outside it, has
+/// crossed the interface (counted in 2D only). Gaps: a marker with both materials in the
+/// cells around it whose nearest explosive and nearest other particles are farther apart
+/// than their kernel support 2h̄, so the materials no longer interact there.
+template <int D>
+MixingCounts mixing(const Particles<D>& P, const CellList<D>& cells, const MaterialClasses& cls,
+                    const InterfaceLayer<D>& layer, bool axisymmetric) {
+  MixingCounts m;
+  if (layer.empty()) return m;
+  std::vector<Vec<D>> poly;
+  for (std::size_t f = 0; f < layer.size(); ++f) poly.push_back(layer.position(f));
+  if constexpr (D == 2) {
+    if (axisymmetric) {
+      poly.insert(poly.begin(), Vec<D>{{-1e-30, poly.front()[1]}});
+      poly.push_back(Vec<D>{{-1e-30, poly.back()[1]}});
+    }
+  }
+  if constexpr (D == 2) {
+    for (std::size_t i = 0; i < P.nReal; ++i) {
+      const bool ex = cls.explosive[static_cast<std::size_t>(P.mat[i])];
+      const bool inGas = insidePolygon(poly, P.position(i));
+      if (ex && !inGas) ++m.mixedGas;
+      if (!ex && inGas) ++m.mixedWater;
+    }
+  }
+  for (std::size_t f = 0; f < layer.size(); ++f) {
+    const Vec<D> xf = layer.position(f);
+    double dg = INFINITY, dw = INFINITY, hg = 0.0, hw = 0.0;
+    cells.forEachCandidate(xf, [&](std::uint32_t j) {
+      const double d = norm(P.position(j) - xf);
+      if (cls.explosive[static_cast<std::size_t>(P.mat[j])]) {
+        if (d < dg) dg = d, hg = P.h[j];
+      } else if (d < dw) {
+        dw = d, hw = P.h[j];
+      }
+    });
+    // A marker with one side missing altogether (e.g. water cut out) is not an opening gap.
+    if (std::isfinite(dg) && std::isfinite(dw) && dg + dw > CubicSpline<D>::kSupport * 0.5 * (hg + hw)) ++m.gaps;
+  }
+  return m;
+}
+
+/// Shepard-interpolated pressure Σ W p / Σ W at x over the particles whose support
+/// covers it; NaN where none does.
+template <int D>
+double gaugePressure(const Particles<D>& P, const CellList<D>& cells, const Vec<D>& x) {
+  double ws = 0.0, wp = 0.0;
+  cells.forEachCandidate(x, [&](std::uint32_t j) {
+    const double r = norm(P.position(j) - x);
+    if (r >= CubicSpline<D>::kSupport * P.h[j]) return;
+    const double w = CubicSpline<D>::value(r, P.h[j]);
+    ws += w;
+    wp += w * P.p[j];
+  });
+  return ws > 0.0 ? wp / ws : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace undex
