@@ -6,7 +6,7 @@ BUILD    := build
 JOBS     ?= $(shell nproc)
 UNDEX    := $(BUILD)/bin/undex
 PYTHON   := /usr/bin/python3
-CASE     ?= cases/sod.toml
+CASE     ?= cases/sep_cylinder.toml
 CASE_NAME = $(basename $(notdir $(CASE)))
 
 # Debian packages the build, the tests and the plots need.
@@ -34,12 +34,17 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
+# The main job: the coarse SEP charge in water (CASE=cases/<other>.toml runs another case).
 run: build
 	@mkdir -p runs
 	$(UNDEX) run $(CASE) -o runs/$(CASE_NAME)
-	@if [ -f validation/$(CASE_NAME)/plot_$(CASE_NAME).py ]; then \
-	  $(PYTHON) validation/$(CASE_NAME)/plot_$(CASE_NAME).py runs/$(CASE_NAME) -o runs/$(CASE_NAME)/$(CASE_NAME).png; fi
-	@echo "make: outputs of $(CASE_NAME) are in runs/$(CASE_NAME)/ (summary.json, snapshots/, undex.log, $(CASE_NAME).png)"
+	@case "$(CASE_NAME)" in \
+	  sep_cylinder) $(PYTHON) validation/sep_cylinder/plot_sep.py runs/$(CASE_NAME) -o runs/$(CASE_NAME) ;; \
+	  sod|sod_strip) $(PYTHON) validation/sod/plot_sod.py runs/$(CASE_NAME) -o runs/$(CASE_NAME)/sod.png ;; \
+	  tnt_slab) $(PYTHON) validation/tnt_slab/plot_tnt.py runs/$(CASE_NAME) -o runs/$(CASE_NAME)/tnt.png ;; \
+	  noh_*) $(PYTHON) validation/noh/plot_noh.py runs/$(CASE_NAME) -o runs/$(CASE_NAME)/noh.png ;; \
+	esac
+	@echo "make: outputs of $(CASE_NAME) are in runs/$(CASE_NAME)/ (summary.json, snapshots/, diagnostics/, undex.log, *.png)"
 
 # CI builds with -Werror (the ci preset shares the release build directory).
 test: PRESET = ci
