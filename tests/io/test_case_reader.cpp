@@ -954,7 +954,7 @@ TEST(CaseReader, PolarLatticeIsForCartesian2dOnly) {
 
 
 // ---- Explosives: [materials.X.detonation], pressure_floor, unburnt regions, [interface],
-// [cutout], [[gauges]] (docs/case-file.md, "Explosives").
+// [cutout], [[gauges]] (docs/case-file.md: "Detonation", "Cavitation", [interface], ...).
 
 // A TNT block in water, 2D: a programmed burn lit by a plane and a point.
 const std::string kCharge = R"(name = "charge"

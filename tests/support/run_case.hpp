@@ -22,4 +22,17 @@ void runToEnd(Simulation<D>& sim) {
   while (sim.time() < end) sim.step(end);
 }
 
+/// Least-squares slope of y against x.
+inline double leastSquaresSlope(const std::vector<std::pair<double, double>>& xy) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (const auto& [x, y] : xy) {
+    sx += x;
+    sy += y;
+    sxx += x * x;
+    sxy += x * y;
+  }
+  const double n = static_cast<double>(xy.size());
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
 }  // namespace undex::testing

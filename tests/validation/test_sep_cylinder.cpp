@@ -50,15 +50,7 @@ TEST(SepCylinder, DetonationInterfaceSurfacePressureAndCutout) {
     while (sim.time() < t) sim.step(t);
     fronts.emplace_back(sim.time(), detonationFront(P, cls));
   }
-  double st = 0, sz = 0, stt = 0, stz = 0;
-  for (const auto& [t, z] : fronts) {
-    st += t;
-    sz += z;
-    stt += t * t;
-    stz += t * z;
-  }
-  const double nf = static_cast<double>(fronts.size());
-  const double speed = (nf * stz - st * sz) / (nf * stt - st * st);
+  const double speed = testing::leastSquaresSlope(fronts);
   const double d = sim.explosives()[0].burn.velocity;
 
   const MixingCounts mix = mixing(P, sim.cells(), cls, sim.interfaceLayer(), true);

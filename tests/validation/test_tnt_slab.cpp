@@ -67,16 +67,7 @@ SlabMeasure runSlab(int n, const char* formulation) {
       m.taylorL1 = l1 / static_cast<double>(P.nReal) / pcj;
     }
   }
-  // Least-squares slope of the front positions.
-  double st = 0, sx = 0, stt = 0, stx = 0;
-  for (const auto& [t, x] : fronts) {
-    st += t;
-    sx += x;
-    stt += t * t;
-    stx += t * x;
-  }
-  const double nf = static_cast<double>(fronts.size());
-  m.speed = (nf * stx - st * sx) / (nf * stt - st * st);
+  m.speed = testing::leastSquaresSlope(fronts);
   // The reflection: the largest pressure the particle at the far wall sees, 14-16 µs.
   while (sim.time() < 16e-6) {
     sim.step(16e-6);
