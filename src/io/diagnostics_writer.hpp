@@ -26,7 +26,7 @@ class DiagnosticsWriter {
     std::filesystem::create_directories(dir_);
     const std::string along = axes_[D - 1], across = axes_[0];
     front_.open(dir_ / "front.csv");
-    front_ << "time," << along << "," << across << ",p\n";
+    front_ << "time," << along << (D > 1 ? "," + across : std::string()) << ",p\n";
     iface_.open(dir_ / "interface.csv");
     iface_ << "time";
     for (const auto& a : axes_) iface_ << "," << a;
@@ -49,7 +49,8 @@ class DiagnosticsWriter {
     const auto& P = sim.particles();
     const double t = sim.time();
     for (const auto& f : shockFront(P, cls_, bin_, 10.0 * kAtmosphere))
-      front_ << fmt::format("{:.9g},{:.9g},{:.9g},{:.6g}\n", t, f.along, f.across, f.p);
+      front_ << (D > 1 ? fmt::format("{:.9g},{:.9g},{:.9g},{:.6g}\n", t, f.along, f.across, f.p)
+                       : fmt::format("{:.9g},{:.9g},{:.6g}\n", t, f.along, f.p));
     const auto& layer = sim.interfaceLayer();
     for (std::size_t f = 0; f < layer.size(); ++f) {
       iface_ << fmt::format("{:.9g}", t);

@@ -128,7 +128,7 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
   std::size_t next = 0;
   std::optional<DiagnosticsWriter<D>> diag;
   std::vector<std::array<double, D>> initialPositions;
-  if (!sim.explosives().empty()) {
+  if (!sim.explosives().empty() || !c.gauges.empty()) {
     MaterialClasses cls;
     for (std::size_t k = 0; k < c.materials.size(); ++k) cls.explosive.push_back(c.materials[k].detonation.has_value());
     diag.emplace(o.outDir, c, cls);

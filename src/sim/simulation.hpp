@@ -288,7 +288,9 @@ class Simulation {
         const std::size_t j = sources[s];
         double d2 = 0.0;
         for (int k = 0; k < D; ++k) d2 += (P_.x[k][i] - P_.x[k][j]) * (P_.x[k][i] - P_.x[k][j]);
-        reach = P_.tLight[j] + std::sqrt(d2) / cut.speed <= horizon;
+        // An explosive with no initiator (volume burn only) counts as lit at the start.
+        const double tl = std::isfinite(P_.tLight[j]) ? P_.tLight[j] : case_.time.start;
+        reach = tl + std::sqrt(d2) / cut.speed <= horizon;
       }
       if (reach) keep.push_back(i);
     }
