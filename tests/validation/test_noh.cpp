@@ -97,6 +97,8 @@ const NohCase kCases[] = {
     {"noh_spherical.toml", 2, "mls", 0.12, 0.25, 0.20},
 };
 
+void PrintTo(const NohCase& c, std::ostream* os) { *os << c.file << ", " << c.formulation; }
+
 class NohValidation : public ::testing::TestWithParam<NohCase> {};
 
 TEST_P(NohValidation, ShockPlateauAndPreShockState) {

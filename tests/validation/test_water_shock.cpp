@@ -54,6 +54,8 @@ struct WaterShockCase {
   const char* formulation;
 };
 
+void PrintTo(const WaterShockCase& c, std::ostream* os) { *os << "u_p = " << c.up << " m/s, " << c.formulation; }
+
 class WaterShock : public ::testing::TestWithParam<WaterShockCase> {};
 
 TEST_P(WaterShock, PlateauFrontAndEnergyBalance) {
