@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
+#include <numbers>
 
 #include "../../validation/exact/impedance_match.hpp"
 #include "diagnostics/explosion_diagnostics.hpp"
@@ -46,10 +48,14 @@ TEST(SepCylinder, DetonationInterfaceSurfacePressureAndCutout) {
     band[static_cast<std::size_t>(P.id[i])] = tReach > tEnd + 0.5 * c.cutout.margin / c.cutout.speed;
   }
   std::vector<std::pair<double, double>> fronts;
+  std::vector<FrontPoint> uws12;
   for (double t = 4e-6; t <= tEnd + 1e-12; t += 4e-6) {
     while (sim.time() < t) sim.step(t);
     fronts.emplace_back(sim.time(), detonationFront(P, cls));
+    if (std::fabs(t - 12e-6) < 1e-9) uws12 = shockFront(P, cls, dx, 10 * 101325.0);
   }
+  const std::vector<FrontPoint> uws16 = shockFront(P, cls, dx, 10 * 101325.0);
+  const double zDet = fronts.back().second;
   const double speed = testing::leastSquaresSlope(fronts);
   const double d = sim.explosives()[0].burn.velocity;
 
@@ -67,15 +73,56 @@ TEST(SepCylinder, DetonationInterfaceSurfacePressureAndCutout) {
     if (r > r0 && r < r0 + 2 * dx && z > 0.03 && z < 0.09) surface = std::max(surface, env[id].p);
     if (band[id]) bandPeak = std::max(bandPeak, env[id].p);
   }
+  // The cone: a straight line r(z) fitted to the shock front at 3 ≤ r/r0 ≤ 6 on the upper
+  // part of the charge (z above 0.3 z_det, clear of the rounded front around the lit end)
+  // and behind the detonation front; θ = atan|dr/dz| is its half-angle. The front moves with the
+  // detonation, so U_s = D sin θ, and U_s follows from the front's own pressure on the
+  // water Hugoniot p = ρ0 (c0 + s u) u: θ_H = asin(U_s/D). Far out U_s → c0, θ → asin(c0/D).
+  const MieGruneisen mg = std::get<MieGruneisen>(c.materials[static_cast<std::size_t>(water)].eos);
+  std::vector<std::pair<double, double>> cone;
+  double pCone = 0.0;
+  for (const auto& f : uws16)
+    if (f.across > 3 * r0 && f.across < 6 * r0 && f.along > 0.3 * zDet && f.along < zDet - 5 * dx) {
+      cone.emplace_back(f.along, f.across);
+      pCone += f.p;
+    }
+  pCone /= static_cast<double>(std::max<std::size_t>(1, cone.size()));
+  const double theta = std::atan(std::fabs(testing::leastSquaresSlope(cone)));
+  const double uCone = (-(mg.rho0 * mg.c0) + std::sqrt(mg.rho0 * mg.rho0 * mg.c0 * mg.c0 + 4 * mg.rho0 * mg.s * pCone)) /
+                       (2 * mg.rho0 * mg.s);
+  const double thetaH = std::asin((mg.c0 + mg.s * uCone) / d), thetaMach = std::asin(mg.c0 / d);
+  // Steady in the detonation's frame: the front at 16 µs against the one at 12 µs moved on
+  // by D·4 µs, where both exist near the charge (r < 6 r0) on the upper part of the earlier
+  // front (its z above 0.3 of that time's detonation front), by linear interpolation.
+  auto rAt = [](const std::vector<FrontPoint>& front, double z) {
+    for (std::size_t k = 1; k < front.size(); ++k)
+      if (front[k - 1].along <= z && z < front[k].along)
+        return front[k - 1].across +
+               (front[k].across - front[k - 1].across) * (z - front[k - 1].along) / (front[k].along - front[k - 1].along);
+    return std::numeric_limits<double>::quiet_NaN();
+  };
+  double shiftErr = 0.0;
+  int nShift = 0;
+  for (const auto& f : uws16) {
+    if (f.across > 6 * r0 || f.along > zDet - 2 * dx) continue;
+    if (f.along - d * 4e-6 < 0.3 * fronts[2].second) continue;
+    const double r1 = rAt(uws12, f.along - d * 4e-6);
+    if (std::isnan(r1) || r1 > 6 * r0) continue;
+    shiftErr += std::fabs(f.across - r1);
+    ++nShift;
+  }
+  shiftErr /= std::max(1, nShift);
   const auto im = exact::impedanceMatch(std::get<Jwl>(c.materials[static_cast<std::size_t>(sep)].eos),
                                         std::get<MieGruneisen>(c.materials[static_cast<std::size_t>(water)].eos));
   std::cout << fmt::format(
       "[sep] {} particles ({} cut out), {} interface markers; detonation front {:.1f} m/s (D = {:.1f}); "
       "mixed water {}, mixed gas {} of {}, gaps {}; surface peak {:.3f} GPa, impedance-match bound {:.3f} GPa; "
-      "cut-out band peak {:.3g} Pa; energy change {:.3e} J, boundary work {:.3e} J, released {:.3e} J\n",
+      "cut-out band peak {:.3g} Pa; energy change {:.3e} J, boundary work {:.3e} J, released {:.3e} J; "
+      "cone {:.2f}° (Mach {:.2f}°, Hugoniot at {:.3g} GPa {:.2f}°, {} points); steady front mean |Δr| {:.3f} mm ({} points)\n",
       P.nReal, sim.cutCount(), sim.interfaceLayer().size(), speed, d, mix.mixedWater, mix.mixedGas, gas, mix.gaps,
       surface * 1e-9, im.p * 1e-9, bandPeak, sim.conservation().energy() - 0.0, sim.boundaryWork(),
-      sim.chemicalEnergyReleased());
+      sim.chemicalEnergyReleased(), theta * 180 / std::numbers::pi, thetaMach * 180 / std::numbers::pi, pCone * 1e-9, thetaH * 180 / std::numbers::pi,
+      cone.size(), shiftErr * 1e3, nShift);
   // The burn front follows the lighting times (programmed at D) unless the volume burn
   // runs ahead of it: bound 2 % (measured within 0.1 %).
   EXPECT_NEAR(speed / d, 1.0, 0.02);
@@ -90,6 +137,14 @@ TEST(SepCylinder, DetonationInterfaceSurfacePressureAndCutout) {
   // of it (measured 0.27 of it at dx = 1 mm, where the peak is smeared over 2 h).
   EXPECT_LT(surface, im.p);
   EXPECT_GT(surface, im.p / 10.0);
+  // The cone lies between the acoustic limit and what its own pressure implies (+1° for
+  // the smeared front; measured 16.5° against 12.3° and 17.6° at dx = 1 mm, 16 µs).
+  ASSERT_GE(cone.size(), 5u);
+  EXPECT_GT(theta, thetaMach);
+  EXPECT_LT(theta, thetaH + std::numbers::pi / 180.0);
+  // Steady front: within one spacing on average (measured 0.11 mm).
+  ASSERT_GE(nShift, 10);
+  EXPECT_LT(shiftErr, dx);
   // Nothing strong reaches the edge of the kept water, so nothing strong can reflect from
   // it: the outer half of the margin sees less than 1 % of the surface peak (it sees the
   // smeared foot of the front, measured 0.09 %, 2.8 MPa).
