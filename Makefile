@@ -8,6 +8,8 @@ UNDEX    := $(BUILD)/bin/undex
 PYTHON   := /usr/bin/python3
 CASE     ?= cases/sep_cylinder.toml
 CASE_NAME = $(basename $(notdir $(CASE)))
+# The main job runs the SEP case's coarse variant (dx = 1 mm); SET adds --set overrides.
+SET      ?= $(if $(filter sep_cylinder,$(CASE_NAME)),--set particles.dx=1e-3,)
 
 # Debian packages the build, the tests and the plots need.
 DEB_PACKAGES := cmake g++ make pkg-config libtomlplusplus-dev libcli11-dev libfmt-dev \
@@ -37,7 +39,7 @@ build: configure
 # The main job: the coarse SEP charge in water (CASE=cases/<other>.toml runs another case).
 run: build
 	@mkdir -p runs
-	$(UNDEX) run $(CASE) -o runs/$(CASE_NAME)
+	$(UNDEX) run $(CASE) $(SET) -o runs/$(CASE_NAME)
 	@case "$(CASE_NAME)" in \
 	  sep_cylinder) $(PYTHON) validation/sep_cylinder/plot_sep.py runs/$(CASE_NAME) -o runs/$(CASE_NAME) ;; \
 	  sod|sod_strip) $(PYTHON) validation/sod/plot_sod.py runs/$(CASE_NAME) -o runs/$(CASE_NAME)/sod.png ;; \

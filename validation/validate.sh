@@ -108,11 +108,12 @@ echo "The pass/fail checks with their bounds: tests/validation/test_tnt_slab.cpp
 echo "== SEP cylinder in water, paper Figs. 5-6 (validation/sep_cylinder)"
 {
 dir=$out/sep_cylinder_full
-"$undex" run cases/sep_cylinder.toml -o "$dir" --quiet --threads 2 --set particles.dx=0.5e-3 >/dev/null
+"$undex" run cases/sep_cylinder.toml -o "$dir" --quiet --threads 2 >/dev/null
 $py validation/sep_cylinder/plot_sep.py "$dir" -o validation/sep_cylinder/full
 for iface in true false; do
   dir=$out/sep_cylinder_coarse_interface_$iface
-  "$undex" run cases/sep_cylinder.toml -o "$dir" --quiet --threads 2 --set interface.enabled=$iface >/dev/null
+  "$undex" run cases/sep_cylinder.toml -o "$dir" --quiet --threads 2 --set particles.dx=1e-3 \
+    --set interface.enabled=$iface >/dev/null
   echo "-- coarse (dx = 1 mm), interface.enabled = $iface: mixing per snapshot"
   cat "$dir/diagnostics/mixing.csv"
 done

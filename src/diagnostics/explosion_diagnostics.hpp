@@ -24,18 +24,29 @@ struct FrontPoint {
   double along, across, p;  ///< z (last axis), r (first axis), pressure
 };
 
-/// The underwater shock front: per bin of width `bin` along the last axis, the
-/// non-explosive particle of largest pressure (bins whose largest pressure is below pMin
-/// are left out). In 1D: the one particle of largest pressure.
+/// The underwater shock front: per bin of width `bin` along the last axis, the leading
+/// pressure peak of the non-explosive particles — among those with p ≥ pMin, find the one
+/// farthest out along the first axis, then take the largest pressure within 4 bins inward
+/// of it. (The bin's overall maximum can sit at the gas–water boundary instead, where the
+/// pressure behind an attenuated shock is higher than at the shock itself.) In 1D: the
+/// particle of largest pressure.
 template <int D>
 std::vector<FrontPoint> shockFront(const Particles<D>& P, const MaterialClasses& cls, double bin, double pMin) {
+  std::map<long, double> outer;  // bin → the outermost r with p ≥ pMin
+  auto binOf = [&](std::size_t i) { return D == 1 ? 0L : static_cast<long>(std::floor(P.x[D - 1][i] / bin)); };
+  for (std::size_t i = 0; i < P.nReal; ++i) {
+    if (cls.explosive[static_cast<std::size_t>(P.mat[i])] || P.p[i] < pMin) continue;
+    const long b = binOf(i);
+    auto it = outer.find(b);
+    if (it == outer.end() || P.x[0][i] > it->second) outer[b] = P.x[0][i];
+  }
   std::map<long, FrontPoint> best;
   for (std::size_t i = 0; i < P.nReal; ++i) {
     if (cls.explosive[static_cast<std::size_t>(P.mat[i])] || P.p[i] < pMin) continue;
-    const double along = P.x[D - 1][i];
-    const long b = D == 1 ? 0 : static_cast<long>(std::floor(along / bin));
+    const long b = binOf(i);
+    if (D > 1 && P.x[0][i] < outer[b] - 4.0 * bin) continue;
     auto it = best.find(b);
-    if (it == best.end() || P.p[i] > it->second.p) best[b] = {along, P.x[0][i], P.p[i]};
+    if (it == best.end() || P.p[i] > it->second.p) best[b] = {P.x[D - 1][i], P.x[0][i], P.p[i]};
   }
   std::vector<FrontPoint> out;
   for (const auto& [b, f] : best) out.push_back(f);

@@ -21,7 +21,7 @@ using testing::loadCase;
 
 TEST(SepCylinder, DetonationInterfaceSurfacePressureAndCutout) {
   const double tEnd = 16e-6;
-  const CaseSpec c = loadCase("sep_cylinder.toml", {fmt::format("time.end={}", tEnd)});
+  const CaseSpec c = loadCase("sep_cylinder.toml", {fmt::format("time.end={}", tEnd), "particles.dx=1e-3"});
   Simulation<2> sim(c);
   MaterialClasses cls;
   int water = -1, sep = -1;
