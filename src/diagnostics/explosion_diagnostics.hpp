@@ -26,25 +26,25 @@ struct FrontPoint {
 
 /// The underwater shock front: per bin of width `bin` along the last axis, the leading
 /// pressure peak of the non-explosive particles — among those with p ≥ pMin, find the one
-/// farthest out along the first axis, then take the largest pressure within 4 bins inward
-/// of it. (The bin's overall maximum can sit at the gas–water boundary instead, where the
+/// farthest out along the first axis, then take the largest pressure within 4 h of it
+/// inward (the smeared shock is 3–4 h wide). (The bin's overall maximum can sit at the gas–water boundary instead, where the
 /// pressure behind an attenuated shock is higher than at the shock itself.) In 1D: the
 /// particle of largest pressure.
 template <int D>
 std::vector<FrontPoint> shockFront(const Particles<D>& P, const MaterialClasses& cls, double bin, double pMin) {
-  std::map<long, double> outer;  // bin → the outermost r with p ≥ pMin
+  std::map<long, std::pair<double, double>> outer;  // bin → (outermost r with p ≥ pMin, its h)
   auto binOf = [&](std::size_t i) { return D == 1 ? 0L : static_cast<long>(std::floor(P.x[D - 1][i] / bin)); };
   for (std::size_t i = 0; i < P.nReal; ++i) {
     if (cls.explosive[static_cast<std::size_t>(P.mat[i])] || P.p[i] < pMin) continue;
     const long b = binOf(i);
     auto it = outer.find(b);
-    if (it == outer.end() || P.x[0][i] > it->second) outer[b] = P.x[0][i];
+    if (it == outer.end() || P.x[0][i] > it->second.first) outer[b] = {P.x[0][i], P.h[i]};
   }
   std::map<long, FrontPoint> best;
   for (std::size_t i = 0; i < P.nReal; ++i) {
     if (cls.explosive[static_cast<std::size_t>(P.mat[i])] || P.p[i] < pMin) continue;
     const long b = binOf(i);
-    if (D > 1 && P.x[0][i] < outer[b] - 4.0 * bin) continue;
+    if (D > 1 && P.x[0][i] < outer[b].first - 4.0 * outer[b].second) continue;
     auto it = best.find(b);
     if (it == best.end() || P.p[i] > it->second.p) best[b] = {P.x[D - 1][i], P.x[0][i], P.p[i]};
   }
