@@ -45,6 +45,21 @@ inline double planeVolume(const Particles<D>& P, std::size_t j, int alpha) {
   return P.m[j] / (P.rho[j] * g);
 }
 
+/// The pair term f_ij = −(p_i + p_j) + Π_ij of the paper's Eq. 6, with dx = x_j − x_i,
+/// dv = v_j − v_i; writes μ_ij (0 for receding pairs).
+template <int D>
+inline double pairStress(const Particles<D>& P, const ViscosityTable& visc, std::size_t i, std::uint32_t j,
+                         const Vec<D>& dx, const Vec<D>& dv, double r2, double& mu) {
+  const int mi = P.mat[i], mj = P.mat[j];
+  const double hBar = 0.5 * (P.h[i] + P.h[j]);
+  mu = viscosityMu(dot(dv, dx), r2, hBar, 0.5 * (visc.eta[mi] + visc.eta[mj]));
+  double f = -(P.p[i] + P.p[j]);
+  if (mu != 0.0)
+    f += viscosityPi(mu, 0.5 * (P.rho[i] + P.rho[j]), 0.5 * (P.c[i] + P.c[j]), 0.5 * (visc.alpha[mi] + visc.alpha[mj]),
+                     0.5 * (visc.beta[mi] + visc.beta[mj]));
+  return f;
+}
+
 }  // namespace detail
 
 /// Right-hand side of particle i. Writes drho, a, de, dh, maxMu and fallback for i;
@@ -58,8 +73,7 @@ inline std::size_t mlsParticleRhs(Particles<D>& P, const CellList<D>& cells, con
   const Vec<D> vi = P.velocity(i);
   const double hi = P.h[i], invH = 1.0 / hi;
   const double supp2 = (Kernel::kSupport * hi) * (Kernel::kSupport * hi);
-  const double pi = P.p[i], rhoi = P.rho[i], ci = P.c[i];
-  const int mi = P.mat[i];
+  const double pi = P.p[i], rhoi = P.rho[i];
   const auto& visc = opt.viscosity;
   const std::size_t nReal = P.nReal;
 
@@ -77,15 +91,9 @@ inline std::size_t mlsParticleRhs(Particles<D>& P, const CellList<D>& cells, con
     const auto q = Mm::basis(invH * dx);
     s.moments.add(q, w);
 
-    const int mj = P.mat[j];
-    const double hBar = 0.5 * (hi + P.h[j]);
-    const double mu = viscosityMu(dot(dv, dx), r2, hBar, 0.5 * (visc.eta[mi] + visc.eta[mj]));
-    double f = -(pi + P.p[j]);
-    if (mu != 0.0) {
-      f += viscosityPi(mu, 0.5 * (rhoi + P.rho[j]), 0.5 * (ci + P.c[j]),
-                       0.5 * (visc.alpha[mi] + visc.alpha[mj]), 0.5 * (visc.beta[mi] + visc.beta[mj]));
-      s.maxMu = std::max(s.maxMu, std::fabs(mu));
-    }
+    double mu = 0.0;
+    const double f = detail::pairStress(P, visc, i, j, dx, dv, r2, mu);
+    s.maxMu = std::max(s.maxMu, std::fabs(mu));
     const double fw = f * w;
     for (int b = 0; b < Mm::N; ++b) s.force[b] += fw * q[b];
     for (int k = 0; k < D; ++k) {
@@ -132,13 +140,8 @@ inline std::size_t mlsParticleRhs(Particles<D>& P, const CellList<D>& cells, con
       if (r2 >= supp2) return;
       const double g = -detail::planeVolume(P, j, opt.alpha) * Kernel::gradFactor(std::sqrt(r2), hi);
       const Vec<D> gradPhi = g * dx;
-      const int mj = P.mat[j];
-      const double hBar = 0.5 * (hi + P.h[j]);
-      const double mu = viscosityMu(dot(dv, dx), r2, hBar, 0.5 * (visc.eta[mi] + visc.eta[mj]));
-      double f = -(pi + P.p[j]);
-      if (mu != 0.0)
-        f += viscosityPi(mu, 0.5 * (rhoi + P.rho[j]), 0.5 * (ci + P.c[j]),
-                         0.5 * (visc.alpha[mi] + visc.alpha[mj]), 0.5 * (visc.beta[mi] + visc.beta[mj]));
+      double mu = 0.0;
+      const double f = detail::pairStress(P, visc, i, j, dx, dv, r2, mu);
       gradP += f * gradPhi;
       const double dvg = dot(dv, gradPhi);
       divV += dvg;
