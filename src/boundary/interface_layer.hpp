@@ -127,8 +127,11 @@ class InterfaceLayer {
     Vec<D> u{};
     if (h == 0.0) return u;
     const double invH = 1.0 / h, supp2 = 4.0 * h * h;
+    // One gather: the MLS sums and, for a marker with too few neighbours, the Shepard sums.
     Mm mm;
     std::array<typename Mm::Basis, D> sv{};
+    Vec<D> shepard{};
+    double ws = 0.0;
     cells.forEachCandidate(xf, [&](std::uint32_t j) {
       Vec<D> d;
       for (int k = 0; k < D; ++k) d[k] = P.x[k][j] - xf[k];
@@ -137,23 +140,15 @@ class InterfaceLayer {
       const double w = CubicSpline<D>::shape(std::sqrt(r2) * invH);
       const auto q = Mm::basis(invH * d);
       mm.add(q, w);
-      for (int k = 0; k < D; ++k)
+      ws += w;
+      for (int k = 0; k < D; ++k) {
+        shepard[k] += w * P.v[k][j];
         for (int b = 0; b < Mm::N; ++b) sv[k][b] += P.v[k][j] * w * q[b];
+      }
     });
-    const double cond = mm.invert();
-    if (!(cond < 1e8)) {  // too few neighbours: Shepard average
-      double ws = 0.0;
-      cells.forEachCandidate(xf, [&](std::uint32_t j) {
-        Vec<D> d;
-        for (int k = 0; k < D; ++k) d[k] = P.x[k][j] - xf[k];
-        const double r2 = norm2(d);
-        if (r2 >= supp2) return;
-        const double w = CubicSpline<D>::shape(std::sqrt(r2) * invH);
-        ws += w;
-        for (int k = 0; k < D; ++k) u[k] += w * P.v[k][j];
-      });
-      if (ws > 0) u *= 1.0 / ws;
-      return u;
+    if (!(mm.invert() < 1e8)) {  // too few neighbours: Shepard average
+      if (ws > 0) shepard *= 1.0 / ws;
+      return shepard;
     }
     // u(x_f) = Σ_j [M⁻¹ q_j w_j]_0 v_j = row 0 of M⁻¹ applied to S_v.
     for (int k = 0; k < D; ++k) {

@@ -60,6 +60,16 @@ inline double pairStress(const Particles<D>& P, const ViscosityTable& visc, std:
   return f;
 }
 
+/// dx = x_j − x_i and dv = v_j − v_i.
+template <int D>
+inline void pairDeltas(const Particles<D>& P, std::uint32_t j, const Vec<D>& xi, const Vec<D>& vi, Vec<D>& dx,
+                       Vec<D>& dv) {
+  for (int k = 0; k < D; ++k) {
+    dx[k] = P.x[k][j] - xi[k];
+    dv[k] = P.v[k][j] - vi[k];
+  }
+}
+
 }  // namespace detail
 
 /// Right-hand side of particle i. Writes drho, a, de, dh, maxMu and fallback for i;
@@ -80,10 +90,7 @@ inline std::size_t mlsParticleRhs(Particles<D>& P, const CellList<D>& cells, con
   detail::MlsSums<D> s;
   cells.forEachCandidate(xi, [&](std::uint32_t j) {
     Vec<D> dx, dv;
-    for (int k = 0; k < D; ++k) {
-      dx[k] = P.x[k][j] - xi[k];
-      dv[k] = P.v[k][j] - vi[k];
-    }
+    detail::pairDeltas(P, j, xi, vi, dx, dv);
     const double r2 = norm2(dx);
     if (r2 >= supp2) return;
     ++s.pairs;
@@ -132,10 +139,7 @@ inline std::size_t mlsParticleRhs(Particles<D>& P, const CellList<D>& cells, con
     cells.forEachCandidate(xi, [&](std::uint32_t j) {
       if (j == i) return;
       Vec<D> dx, dv;
-      for (int k = 0; k < D; ++k) {
-        dx[k] = P.x[k][j] - xi[k];
-        dv[k] = P.v[k][j] - vi[k];
-      }
+      detail::pairDeltas(P, j, xi, vi, dx, dv);
       const double r2 = norm2(dx);
       if (r2 >= supp2) return;
       const double g = -detail::planeVolume(P, j, opt.alpha) * Kernel::gradFactor(std::sqrt(r2), hi);

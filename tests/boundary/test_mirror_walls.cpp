@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "support/particle_fixtures.hpp"
 #include "boundary/mirror_walls.hpp"
 #include "core/particles.hpp"
 
@@ -39,19 +40,11 @@ void addReal(Particles<2>& P, double x, double y, double vx, double vy) {
   const std::size_t i = P.size();
   P.resizeState(i + 1);
   P.nReal = i + 1;
-  const double k = static_cast<double>(i);
   P.x[0][i] = x;
   P.x[1][i] = y;
   P.v[0][i] = vx;
   P.v[1][i] = vy;
-  P.m[i] = 1.0 + k;
-  P.rho[i] = 1000.0 + 10.0 * k;
-  P.e[i] = 2e5 + k;
-  P.h[i] = 0.01 * (1.0 + k);
-  P.p[i] = 1e5 * (1.0 + k);
-  P.c[i] = 300.0 + k;
-  P.mat[i] = static_cast<std::int32_t>(i % 3);
-  P.id[i] = static_cast<std::int64_t>(i);
+  testing::setIdentifyingScalars(P, i);
 }
 
 struct State {

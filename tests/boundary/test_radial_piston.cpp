@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "support/particle_fixtures.hpp"
 #include "boundary/radial_piston.hpp"
 #include "boundary/velocity_program.hpp"
 #include "core/particles.hpp"
@@ -35,20 +36,12 @@ void addPolar(Particles<2>& P, double rho, double theta, double vr, double vt) {
   const std::size_t i = P.size();
   P.resizeState(i + 1);
   P.nReal = i + 1;
-  const double k = static_cast<double>(i);
   const double cs = std::cos(theta), sn = std::sin(theta);
   P.x[0][i] = kCentre[0] + rho * cs;
   P.x[1][i] = kCentre[1] + rho * sn;
   P.v[0][i] = vr * cs - vt * sn;
   P.v[1][i] = vr * sn + vt * cs;
-  P.m[i] = 1.0 + k;
-  P.rho[i] = 1000.0 + 10.0 * k;
-  P.e[i] = 2e5 + k;
-  P.h[i] = 0.01 * (1.0 + k);
-  P.p[i] = 1e5 * (1.0 + k);
-  P.c[i] = 300.0 + k;
-  P.mat[i] = static_cast<std::int32_t>(i % 3);
-  P.id[i] = static_cast<std::int64_t>(i);
+  testing::setIdentifyingScalars(P, i);
 }
 
 double distance(const Particles<2>& P, std::size_t i) { return norm(P.position(i) - kCentre); }
