@@ -36,18 +36,84 @@ struct MomentMatrix {
     }
   }
 
-  /// Gauss–Jordan inversion with partial pivoting. Returns the 1-norm condition estimate
-  /// ‖M‖₁‖M⁻¹‖₁ (infinity when singular).
+  /// M += w q qᵀ with q = [1, s], written out so that no basis vector is built in memory
+  /// (the hot loop of the gather: building q then loading it as a pair stalls on store
+  /// forwarding).
+  void add(const Vec<D>& s, double w) {
+    m[0] += w;
+    for (int a = 0; a < D; ++a) {
+      const double ws = w * s[a];
+      m[a + 1] += ws;
+      for (int b = a; b < D; ++b) m[(a + 1) * N + b + 1] += ws * s[b];
+    }
+  }
+
+  /// M⁻¹ and the 1-norm condition estimate ‖M‖₁‖M⁻¹‖₁ (infinity when singular). M is
+  /// symmetric: in 1D and 2D by the adjugate (M⁻¹ = adj M / det M, a few dozen flops, the
+  /// common case), in 3D by Gauss–Jordan elimination with partial pivoting.
   double invert() {
     std::array<double, N * N> a;
     for (int r = 0; r < N; ++r)
       for (int c = 0; c < N; ++c) a[r * N + c] = r <= c ? m[r * N + c] : m[c * N + r];
-    double normM = 0.0;
+    const double normM = oneNorm(a);
+    if constexpr (N == 2) {
+      const double det = a[0] * a[3] - a[1] * a[1];
+      if (!(std::fabs(det) > 1e-300)) return INFINITY;
+      const double id = 1.0 / det;
+      inv = {a[3] * id, -a[1] * id, -a[1] * id, a[0] * id};
+    } else if constexpr (N == 3) {
+      // Cofactors of the symmetric matrix [a0 a1 a2; a1 a4 a5; a2 a5 a8].
+      const double c00 = a[4] * a[8] - a[5] * a[5], c01 = a[2] * a[5] - a[1] * a[8], c02 = a[1] * a[5] - a[2] * a[4];
+      const double c11 = a[0] * a[8] - a[2] * a[2], c12 = a[1] * a[2] - a[0] * a[5], c22 = a[0] * a[4] - a[1] * a[1];
+      const double det = a[0] * c00 + a[1] * c01 + a[2] * c02;
+      if (!(std::fabs(det) > 1e-300)) return INFINITY;
+      const double id = 1.0 / det;
+      inv = {c00 * id, c01 * id, c02 * id, c01 * id, c11 * id, c12 * id, c02 * id, c12 * id, c22 * id};
+    } else {
+      if (!gaussJordan(a)) return INFINITY;
+    }
+    return normM * oneNorm(inv);
+  }
+
+  /// Σ_j f_j ∇φ_j(x_i) from S = Σ_j f_j w_ij q_j: (1/h) E M⁻¹ S.
+  Vec<D> gradientOf(const Basis& s, double invH) const {
+    Vec<D> g;
+    for (int k = 0; k < D; ++k) {
+      double acc = 0.0;
+      for (int b = 0; b < N; ++b) acc += inv[(k + 1) * N + b] * s[b];
+      g[k] = acc * invH;
+    }
+    return g;
+  }
+
+  /// Row k + 1 of M⁻¹ times 1/h: ∇φ_j(x_i)_k = w_ij Σ_b G[k][b] q_j[b] (after invert()).
+  std::array<Basis, D> gradientRows(double invH) const {
+    std::array<Basis, D> g;
+    for (int k = 0; k < D; ++k)
+      for (int b = 0; b < N; ++b) g[k][b] = inv[(k + 1) * N + b] * invH;
+    return g;
+  }
+
+  /// The shape-function gradient of one neighbour, ∇φ_j(x_i) = (1/h) E M⁻¹ q_j w_ij.
+  Vec<D> shapeGradient(const Basis& q, double w, double invH) const {
+    Basis s;
+    for (int b = 0; b < N; ++b) s[b] = q[b] * w;
+    return gradientOf(s, invH);
+  }
+
+ private:
+  static double oneNorm(const std::array<double, N * N>& a) {
+    double norm = 0.0;
     for (int c = 0; c < N; ++c) {
       double col = 0.0;
       for (int r = 0; r < N; ++r) col += std::fabs(a[r * N + c]);
-      normM = col > normM ? col : normM;
+      norm = col > norm ? col : norm;
     }
+    return norm;
+  }
+
+  /// inv = a⁻¹ by Gauss–Jordan with partial pivoting; false when a pivot vanishes.
+  bool gaussJordan(std::array<double, N * N>& a) {
     for (int r = 0; r < N; ++r)
       for (int c = 0; c < N; ++c) inv[r * N + c] = r == c ? 1.0 : 0.0;
     for (int col = 0; col < N; ++col) {
@@ -55,7 +121,7 @@ struct MomentMatrix {
       for (int r = col + 1; r < N; ++r)
         if (std::fabs(a[r * N + col]) > std::fabs(a[piv * N + col])) piv = r;
       const double pv = a[piv * N + col];
-      if (!(std::fabs(pv) > 1e-300)) return INFINITY;
+      if (!(std::fabs(pv) > 1e-300)) return false;
       if (piv != col)
         for (int c = 0; c < N; ++c) {
           std::swap(a[piv * N + c], a[col * N + c]);
@@ -76,31 +142,7 @@ struct MomentMatrix {
         }
       }
     }
-    double normInv = 0.0;
-    for (int c = 0; c < N; ++c) {
-      double col = 0.0;
-      for (int r = 0; r < N; ++r) col += std::fabs(inv[r * N + c]);
-      normInv = col > normInv ? col : normInv;
-    }
-    return normM * normInv;
-  }
-
-  /// Σ_j f_j ∇φ_j(x_i) from S = Σ_j f_j w_ij q_j: (1/h) E M⁻¹ S.
-  Vec<D> gradientOf(const Basis& s, double invH) const {
-    Vec<D> g;
-    for (int k = 0; k < D; ++k) {
-      double acc = 0.0;
-      for (int b = 0; b < N; ++b) acc += inv[(k + 1) * N + b] * s[b];
-      g[k] = acc * invH;
-    }
-    return g;
-  }
-
-  /// The shape-function gradient of one neighbour, ∇φ_j(x_i) = (1/h) E M⁻¹ q_j w_ij.
-  Vec<D> shapeGradient(const Basis& q, double w, double invH) const {
-    Basis s;
-    for (int b = 0; b < N; ++b) s[b] = q[b] * w;
-    return gradientOf(s, invH);
+    return true;
   }
 };
 

@@ -1,4 +1,4 @@
-// Cell-linked list: particles binned into cubic cells of side ≥ the search radius.
+// Cell-linked list: particles binned into cubic cells; queries of any radius.
 #pragma once
 
 #include <algorithm>
@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <limits>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "core/vec.hpp"
@@ -15,16 +16,22 @@ namespace undex {
 
 /// Bins particles into a uniform grid of cells over their bounding box (counting sort,
 /// stable in particle index, so neighbour order — and hence every sum — is deterministic).
-/// A query visits the 3^D block of cells around a point; with cell side ≥ the search
-/// radius this finds every neighbour.
+/// A query of radius R visits, row by row, only the cells that meet the ball of radius R
+/// about the point, so cells may be smaller than R: with smoothing lengths that vary
+/// across the domain, cells sized for the typical particle keep the candidates of every
+/// particle close to its true neighbours.
 template <int D>
 class CellList {
  public:
   using Index = std::uint32_t;
 
-  /// Bin the first n particles of x (x[k][i] is coordinate k of particle i).
-  void build(const std::array<std::vector<double>, D>& x, std::size_t n, double cellSize) {
+  /// Bin the first n particles of x (x[k][i] is coordinate k of particle i) into cells of
+  /// side cellSize (grown if the grid would be too large); `defaultRadius` (default: the
+  /// cell size) is the radius of the queries that do not give one.
+  void build(const std::array<std::vector<double>, D>& x, std::size_t n, double cellSize,
+             double defaultRadius = 0.0) {
     n_ = n;
+    radius_ = defaultRadius > 0.0 ? defaultRadius : cellSize;
     for (int k = 0; k < D; ++k) {
       lo_[k] = std::numeric_limits<double>::max();
       double hi = std::numeric_limits<double>::lowest();
@@ -50,6 +57,8 @@ class CellList {
     std::size_t nCells = 1;
     for (int k = 0; k < D; ++k) nCells *= static_cast<std::size_t>(dims_[k]);
     invCell_ = 1.0 / cell_;
+    pad_ = 1e-300;
+    for (int k = 0; k < D; ++k) pad_ = std::max(pad_, 1e-13 * (extent_[k] + cell_));
 
     cellOf_.resize(n);
     cellStart_.assign(nCells + 1, 0);
@@ -66,38 +75,67 @@ class CellList {
     for (std::size_t i = 0; i < n; ++i) order_[cursor_[cellOf_[i]]++] = static_cast<Index>(i);
   }
 
-  /// Calls f(j) for every binned particle j in the cells around p (candidates within
-  /// one cell side in each axis; the caller filters by distance).
+  /// Calls f(first, last) for each run of candidates (particle indices, contiguous in
+  /// order()) in the cells that meet the ball of radius `radius` about p: one run per row
+  /// of cells, so a caller can sweep each run as a flat loop.
   template <class F>
-  void forEachCandidate(const Vec<D>& p, F&& f) const {
-    const auto c = cellCoords(p);
+  void forEachCandidateRun(const Vec<D>& p, double radius, F&& f) const {
+    if (n_ == 0) return;
+    // A hair wider than asked, so that rounding in the cell arithmetic never drops a
+    // particle the caller's own distance test would keep.
+    const double R = radius * (1.0 + 1e-12) + pad_;
     std::array<long, D> from, to;
     for (int k = 0; k < D; ++k) {
-      from[k] = std::max(0L, c[k] - 1);
-      to[k] = std::min(dims_[k] - 1, c[k] + 1);
+      const double a = (p[k] - R - lo_[k]) * invCell_, b = (p[k] + R - lo_[k]) * invCell_;
+      if (!(b >= 0.0) || !(a < static_cast<double>(dims_[k]))) return;  // the ball misses the grid
+      from[k] = a <= 0.0 ? 0 : static_cast<long>(a);
+      to[k] = b >= static_cast<double>(dims_[k] - 1) ? dims_[k] - 1 : static_cast<long>(b);
     }
+    const double R2 = R * R;
+    const Index* base = order_.data();
     if constexpr (D == 1) {
-      const auto b = cellStart_[from[0]], e = cellStart_[to[0] + 1];
-      for (auto s = b; s < e; ++s) f(order_[s]);
+      f(base + cellStart_[from[0]], base + cellStart_[to[0] + 1]);
     } else if constexpr (D == 2) {
       for (long cy = from[1]; cy <= to[1]; ++cy) {
+        const double dy = slabDistance(p[1], 1, cy);
+        const auto [x0, x1] = rowRange(p[0], R2 - dy * dy);
+        if (x0 > x1) continue;
         const long row = cy * dims_[0];
-        const auto b = cellStart_[row + from[0]], e = cellStart_[row + to[0] + 1];
-        for (auto s = b; s < e; ++s) f(order_[s]);
+        f(base + cellStart_[row + x0], base + cellStart_[row + x1 + 1]);
       }
     } else {
-      for (long cz = from[2]; cz <= to[2]; ++cz)
+      for (long cz = from[2]; cz <= to[2]; ++cz) {
+        const double dz = slabDistance(p[2], 2, cz);
         for (long cy = from[1]; cy <= to[1]; ++cy) {
+          const double dy = slabDistance(p[1], 1, cy);
+          const auto [x0, x1] = rowRange(p[0], R2 - dz * dz - dy * dy);
+          if (x0 > x1) continue;
           const long row = (cz * dims_[1] + cy) * dims_[0];
-          const auto b = cellStart_[row + from[0]], e = cellStart_[row + to[0] + 1];
-          for (auto s = b; s < e; ++s) f(order_[s]);
+          f(base + cellStart_[row + x0], base + cellStart_[row + x1 + 1]);
         }
+      }
     }
+  }
+
+  /// Calls f(j) for every binned particle j in the cells that meet the ball of radius
+  /// `radius` about p (a superset of the particles within it; the caller filters by distance).
+  template <class F>
+  void forEachCandidate(const Vec<D>& p, double radius, F&& f) const {
+    forEachCandidateRun(p, radius, [&](const Index* first, const Index* last) {
+      for (const Index* s = first; s != last; ++s) f(*s);
+    });
+  }
+
+  /// As above with the radius given to build().
+  template <class F>
+  void forEachCandidate(const Vec<D>& p, F&& f) const {
+    forEachCandidate(p, radius_, std::forward<F>(f));
   }
 
   /// Particle indices in cell order (for re-sorting the particle arrays).
   std::span<const Index> order() const { return order_; }
   double cellSize() const { return cell_; }
+  double defaultRadius() const { return radius_; }
   std::size_t size() const { return n_; }
 
  private:
@@ -115,8 +153,25 @@ class CellList {
     return idx;
   }
 
+  /// Distance along axis k from coordinate y to the slab of cells with index c (0 inside).
+  double slabDistance(double y, int k, long c) const {
+    const double below = lo_[k] + static_cast<double>(c) * cell_ - y;
+    const double above = y - (lo_[k] + static_cast<double>(c + 1) * cell_);
+    return std::max(0.0, std::max(below, above));
+  }
+  /// The cells along axis 0 within half-width √rem2 of x (x0 > x1: none).
+  [[gnu::always_inline]] std::pair<long, long> rowRange(double x, double rem2) const {
+    if (rem2 < 0.0) return {1, 0};
+    const double hw = std::sqrt(rem2);
+    const double a = (x - hw - lo_[0]) * invCell_, b = (x + hw - lo_[0]) * invCell_;
+    if (!(b >= 0.0) || !(a < static_cast<double>(dims_[0]))) return {1, 0};
+    return {a <= 0.0 ? 0 : static_cast<long>(a),
+            b >= static_cast<double>(dims_[0] - 1) ? dims_[0] - 1 : static_cast<long>(b)};
+  }
+
   std::size_t n_ = 0;
-  double cell_ = 1.0, invCell_ = 1.0;
+  double cell_ = 1.0, invCell_ = 1.0, radius_ = 1.0;
+  double pad_ = 0.0;  ///< rounding allowance of the cell arithmetic, ~1e-13 of the grid extent
   Vec<D> lo_{}, extent_{};
   std::array<long, D> dims_{};
   std::vector<Index> cellOf_, cellStart_, order_, cursor_;

@@ -54,7 +54,9 @@ inline std::size_t conservativeParticleRhs(Particles<D>& P, const CellList<D>& c
   double heat = 0.0;     // ½ Σ ν_j Q_ij v_ij·∇W_ij
   double maxMu = 0.0, boundary = 0.0;
   std::size_t pairs = 0;
-  cells.forEachCandidate(xi, [&](std::uint32_t j) {
+  // Pairs interact within 2 h̄ = h_i + h_j ≤ h_i + h_max (the list's default radius is 2 h_max).
+  const double reach = 0.5 * (Kernel::kSupport * hi + cells.defaultRadius());
+  cells.forEachCandidate(xi, reach, [&](std::uint32_t j) {
     if (j == i) return;
     Vec<D> xij, vij;
     for (int k = 0; k < D; ++k) {

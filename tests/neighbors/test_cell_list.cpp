@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -148,6 +149,49 @@ TYPED_TEST(CellListRandom, EmptyAndSingleParticle) {
   std::vector<std::uint32_t> seen;
   cl.forEachCandidate(pointOf<D>(x, 0), [&](std::uint32_t j) { seen.push_back(j); });
   EXPECT_EQ(seen, std::vector<std::uint32_t>{0u});
+}
+
+// Queries whose radius differs from the cell side, per particle (as when h varies):
+// cells of a third, a half, one and 1.5 times the typical radius, radii varying by a factor
+// of four between particles; candidates filtered by distance must be the brute-force set.
+TYPED_TEST(CellListRandom, VariableRadiiMatchBruteForce) {
+  constexpr int D = TypeParam::value;
+  const std::size_t n = 3000;
+  const auto x = randomCloud<D>(n, 0, 4242u + D);
+  std::mt19937_64 rng(17u + D);
+  std::uniform_real_distribution<double> scale(0.5, 2.0);
+  std::vector<double> radius(n);
+  for (auto& r : radius) r = kRadius<D> * scale(rng);
+  for (const double cellFraction : {0.33, 0.5, 1.0, 1.5}) {
+    CellList<D> cl;
+    cl.build(x, n, cellFraction * kRadius<D>);
+    std::size_t candidates = 0, pairs = 0, inBlock = 0;
+    std::vector<std::uint32_t> found, expected;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec<D> xi = pointOf<D>(x, i);
+      const double R = radius[i];
+      found.clear();
+      cl.forEachCandidate(xi, R, [&](std::uint32_t j) {
+        ++candidates;
+        if (norm2(pointOf<D>(x, j) - xi) < R * R) found.push_back(j);
+      });
+      std::sort(found.begin(), found.end());
+      ASSERT_EQ(std::adjacent_find(found.begin(), found.end()), found.end()) << "visited twice";
+      expected.clear();
+      for (std::size_t j = 0; j < n; ++j)
+        if (norm2(pointOf<D>(x, j) - xi) < R * R) expected.push_back(static_cast<std::uint32_t>(j));
+      ASSERT_EQ(found, expected) << "particle " << i << ", cells of " << cellFraction << " R";
+      pairs += expected.size();
+      // What a plain (2⌈R/s⌉ + 1)^D block of cells would hold, for the efficiency check.
+      const double side = (2.0 * std::ceil(R / cl.cellSize()) + 1.0) * cl.cellSize();
+      inBlock += static_cast<std::size_t>(std::pow(side, D) * static_cast<double>(n));
+    }
+    EXPECT_GT(pairs, 5 * n);
+    // Trimming rows to the ball must visit fewer candidates than the block in 2D and 3D.
+    if (D > 1) {
+      EXPECT_LT(candidates, inBlock) << "cells of " << cellFraction << " R";
+    }
+  }
 }
 
 TEST(CellList, OrderIsByCellThenIndex1D) {

@@ -1,0 +1,167 @@
+// The flat inner loops of the MLS right-hand side: a particle's neighbours cached on the
+// stack, their moment matrix, and the pair sums of the paper's Eq. 6.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+
+#include "core/particles.hpp"
+#include "kernel/cubic_spline.hpp"
+#include "mls/moment_matrix.hpp"
+#include "physics/viscosity.hpp"
+
+namespace undex::detail {
+
+/// The neighbours of one particle (index, x_j − x_i, r², w_ij), kept on the stack between
+/// the sweeps; a particle whose candidates do not fit takes the general path, which sweeps
+/// its cells again (no allocation in the step).
+template <int D>
+struct NeighbourCache {
+  static constexpr int kCapacity = D == 1 ? 64 : (D == 2 ? 256 : 768);
+  int count = 0;
+  bool overflow = false;
+  std::uint32_t j[kCapacity];
+  double dx[D][kCapacity];
+  double r2[kCapacity];
+  double w[kCapacity];
+
+  /// Keep the candidates of one run within the support: every candidate is written to the
+  /// next slot and the slot advances only if it is inside (no unpredictable branch).
+  /// A run that might not fit sets `overflow` and stops the caching.
+  template <class X>
+  void keepWithin(const X& x, const Vec<D>& xi, double supp2, const std::uint32_t* first,
+                  const std::uint32_t* last) {
+    if (overflow) return;
+    if (count + (last - first) > kCapacity) {
+      overflow = true;
+      return;
+    }
+    int c = count;
+    for (const std::uint32_t* s = first; s != last; ++s) {
+      const std::uint32_t jj = *s;
+      double rr = 0.0;
+      for (int k = 0; k < D; ++k) {
+        const double d = x[k][jj] - xi[k];
+        dx[k][c] = d;
+        rr += d * d;
+      }
+      j[c] = jj;
+      r2[c] = rr;
+      c += rr < supp2 ? 1 : 0;
+    }
+    count = c;
+  }
+
+  /// w_ij = f(r/h_i) for every kept neighbour, and M_i = Σ w q qᵀ (q = [1, (x_j − x_i)/h_i])
+  /// as one vectorisable loop with scalar sums.
+  void weighAndSumMoments(double invH, MomentMatrix<D>& mm) {
+    constexpr int N = D + 1;
+    double m00 = 0, m01 = 0, m02 = 0, m03 = 0, m11 = 0, m12 = 0, m13 = 0, m22 = 0, m23 = 0, m33 = 0;
+#pragma omp simd reduction(+ : m00, m01, m02, m03, m11, m12, m13, m22, m23, m33)
+    for (int c = 0; c < count; ++c) {
+      const double q = std::sqrt(r2[c]) * invH;
+      const double t = 2.0 - q;
+      const double wc = q < 1.0 ? 1.0 - 1.5 * q * q + 0.75 * q * q * q : (q < 2.0 ? 0.25 * t * t * t : 0.0);
+      w[c] = wc;  // CubicSpline<D>::shape(q), written out so the loop vectorises
+      const double s0 = dx[0][c] * invH;
+      m00 += wc;
+      m01 += wc * s0;
+      m11 += wc * s0 * s0;
+      if constexpr (D > 1) {
+        const double s1 = dx[D > 1 ? 1 : 0][c] * invH;
+        m02 += wc * s1;
+        m12 += wc * s0 * s1;
+        m22 += wc * s1 * s1;
+        if constexpr (D > 2) {
+          const double s2 = dx[D > 2 ? 2 : 0][c] * invH;
+          m03 += wc * s2;
+          m13 += wc * s0 * s2;
+          m23 += wc * s1 * s2;
+          m33 += wc * s2 * s2;
+        }
+      }
+    }
+    const double sums[4][4] = {{m00, m01, m02, m03}, {m01, m11, m12, m13}, {m02, m12, m22, m23}, {m03, m13, m23, m33}};
+    for (int a = 0; a < N; ++a)
+      for (int b = 0; b < N; ++b) mm.m[a * N + b] = sums[a][b];
+  }
+};
+
+/// The pair sums of the common case (MLS gradients, every neighbour cached), as flat
+/// loops: gather the neighbours' fields, then one branch-free loop the compiler can
+/// vectorise (the viscous term is ρ̄ μ (α c̄ + β|μ|) with μ = 0 for receding pairs, so it
+/// needs no test). Same sums as the general path, in the same order per lane.
+template <int D, class Rows>
+inline void sumMlsPairs(const Particles<D>& P, const ViscosityPairs& visc, std::size_t i,
+                        const NeighbourCache<D>& nb, const Rows& G, double invH,
+                        Vec<D>& gradP, double& divV, double& work, double& dvrdr, double& boundary, double& maxMu) {
+  constexpr int kCap = NeighbourCache<D>::kCapacity;
+  const int n = nb.count;
+  alignas(64) double dv[D][kCap], pj[kCap], rhoj[kCap], cj[kCap], hj[kCap], mirror[kCap];
+  alignas(64) double alpha[kCap], beta[kCap], eta[kCap];
+  const std::size_t nReal = P.nReal;
+  const int mi = P.mat[i];
+  for (int c = 0; c < n; ++c) {
+    const std::uint32_t j = nb.j[c];
+    for (int k = 0; k < D; ++k) dv[k][c] = P.v[k][j];
+    pj[c] = P.p[j];
+    rhoj[c] = P.rho[j];
+    cj[c] = P.c[j];
+    hj[c] = P.h[j];
+    const auto& cf = visc(mi, P.mat[j]);
+    alpha[c] = cf.alpha;
+    beta[c] = cf.beta;
+    eta[c] = cf.eta;
+    mirror[c] = j >= nReal ? 1.0 : 0.0;
+  }
+  Vec<D> vi;
+  for (int k = 0; k < D; ++k) vi[k] = P.v[k][i];
+  const double pi = P.p[i], rhoi = P.rho[i], ci = P.c[i], hi = P.h[i];
+  double gp0 = 0.0, gp1 = 0.0, gp2 = 0.0;  // scalar sums: the vectoriser takes no array reduction
+  double sDiv = 0.0, sWork = 0.0, sDvr = 0.0, sBnd = 0.0, sMu = 0.0;
+#pragma omp simd reduction(+ : gp0, gp1, gp2, sDiv, sWork, sDvr, sBnd) reduction(max : sMu)
+  for (int c = 0; c < n; ++c) {
+    // ∇φ_j = w_ij G q_j, q_j = [1, (x_j − x_i)/h_i] (rows of G = M⁻¹/h, unrolled by hand:
+    // the vectoriser gives up on the nested loop).
+    double gradPhi[D], d[D];
+    const double s0 = nb.dx[0][c] * invH;
+    const double s1 = D > 1 ? nb.dx[D > 1 ? 1 : 0][c] * invH : 0.0;
+    const double s2 = D > 2 ? nb.dx[D > 2 ? 2 : 0][c] * invH : 0.0;
+    for (int k = 0; k < D; ++k) {
+      double g = G[k][0] + G[k][1] * s0;
+      if constexpr (D > 1) g += G[k][D > 1 ? 2 : 0] * s1;
+      if constexpr (D > 2) g += G[k][D > 2 ? 3 : 0] * s2;
+      gradPhi[k] = g * nb.w[c];
+    }
+    double vDotX = 0.0, dvg = 0.0, vig = 0.0;
+    for (int k = 0; k < D; ++k) {
+      d[k] = dv[k][c] - vi[k];
+      vDotX += d[k] * nb.dx[k][c];
+      dvg += d[k] * gradPhi[k];
+      vig += vi[k] * gradPhi[k];
+    }
+    const double hBar = 0.5 * (hi + hj[c]);
+    const double mu = hBar * std::min(vDotX, 0.0) / (nb.r2[c] + eta[c] * hBar * hBar);  // 0 when receding
+    const double absMu = std::fabs(mu);
+    const double f = -(pi + pj[c]) + 0.5 * (rhoi + rhoj[c]) * mu * (alpha[c] * 0.5 * (ci + cj[c]) + beta[c] * absMu);
+    gp0 += f * gradPhi[0];
+    if constexpr (D > 1) gp1 += f * gradPhi[D > 1 ? 1 : 0];
+    if constexpr (D > 2) gp2 += f * gradPhi[D > 2 ? 2 : 0];
+    sDiv += dvg;
+    sWork += 0.5 * f * dvg;
+    sDvr += d[0] * gradPhi[0];
+    sBnd += mirror[c] * (0.5 * f * (2.0 * vig + dvg));
+    sMu = std::max(sMu, absMu);
+  }
+  const double gp[3] = {gp0, gp1, gp2};
+  for (int k = 0; k < D; ++k) gradP[k] = gp[k];
+  divV = sDiv;
+  work = sWork;
+  dvrdr = sDvr;
+  boundary = sBnd;
+  maxMu = sMu;
+}
+
+}  // namespace undex::detail
