@@ -12,6 +12,7 @@ endif()
 option(UNDEX_WERROR "Treat warnings as errors" OFF)
 option(UNDEX_BUILD_TESTS "Build the unit and validation tests" ON)
 option(UNDEX_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(UNDEX_NATIVE "Compile for this machine's CPU (-march=native): AVX2/AVX-512 and FMA in the neighbour loops" ON)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
@@ -21,6 +22,8 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(OpenMP REQUIRED)
+enable_language(C)  # FindHDF5 compiles a C test program
+find_package(HDF5 REQUIRED COMPONENTS C)  # checkpoints (src/io/checkpoint.cpp)
 
 add_library(undex_warnings INTERFACE)
 target_compile_options(undex_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
@@ -39,7 +42,15 @@ list(FILTER UNDEX_LIB_SOURCES EXCLUDE REGEX ".*/src/app/.*")
 add_library(undex_lib STATIC ${UNDEX_LIB_SOURCES})
 target_include_directories(undex_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(undex_lib PUBLIC tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json
-                      OpenMP::OpenMP_CXX PRIVATE undex_warnings)
+                      OpenMP::OpenMP_CXX PRIVATE HDF5::HDF5 undex_warnings)
+# sqrt and friends never set errno: lets the compiler keep the neighbour sums in registers
+# (with errno, each sqrt carries a call path that spills them). Results are unchanged.
+target_compile_options(undex_lib PUBLIC -fno-math-errno)
+# The flat neighbour loops vectorise; for this machine's vector width they need -march.
+# Results differ from a generic build only by round-off (contracted multiply-adds).
+if(UNDEX_NATIVE)
+  target_compile_options(undex_lib PUBLIC -march=native)
+endif()
 
 file(GLOB UNDEX_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
 add_executable(undex ${UNDEX_APP_SOURCES})

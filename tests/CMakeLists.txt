@@ -7,4 +7,5 @@ target_link_libraries(undex_tests PRIVATE undex_lib GTest::gtest GTest::gtest_ma
 target_include_directories(undex_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(undex_tests PRIVATE UNDEX_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            UNDEX_BINARY_DIR="${CMAKE_BINARY_DIR}")
+add_dependencies(undex_tests undex)  # tests/sim/test_interrupt.cpp runs ${CMAKE_BINARY_DIR}/bin/undex
 gtest_discover_tests(undex_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -22,10 +22,14 @@ int main(int argc, char** argv) {
   std::string outDir;
   int threads = 0;
   bool quiet = false;
+  std::string restartPath;
 
-  auto* run = app.add_subcommand("run", "Run a case file");
-  run->add_option("case", casePath, "Case file (TOML)")->required()->check(CLI::ExistingFile);
-  run->add_option("-o,--output", outDir, "Output directory (default: runs/<case name>)");
+  auto* run = app.add_subcommand("run", "Run a case file, or continue a run from its checkpoint");
+  run->add_option("case", casePath, "Case file (TOML); not with --restart")->check(CLI::ExistingFile);
+  run->add_option("--restart", restartPath,
+                  "Continue the run of this checkpoint (DIR/checkpoint.h5); its case comes from the checkpoint");
+  run->add_option("-o,--output", outDir,
+                  "Output directory (default: runs/<case name>; with --restart, the checkpoint's directory)");
   run->add_option("--set", overrides, "Override a case key: --set time.end=0.1 (repeatable)");
   run->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::NonNegativeNumber);
   run->add_flag("-q,--quiet", quiet, "No progress line");
@@ -40,9 +44,22 @@ int main(int argc, char** argv) {
 
   try {
     if (*run) {
-      const undex::CaseSpec c = undex::readCaseFile(casePath, overrides);
+      if (casePath.empty() == restartPath.empty()) {
+        std::cerr << "undex: error: "
+                  << (casePath.empty() ? "give a case file, or --restart CHECKPOINT to continue a run"
+                                       : "--restart takes the case from the checkpoint: leave out the case file")
+                  << "\n";
+        return 2;
+      }
+      const bool restart = !restartPath.empty();
+      const undex::CaseSpec c =
+          restart ? undex::checkpointCase(restartPath, overrides) : undex::readCaseFile(casePath, overrides);
       undex::RunOptions o;
-      o.outDir = outDir.empty() ? std::filesystem::path("runs") / c.name : std::filesystem::path(outDir);
+      const std::filesystem::path checkpointDir = std::filesystem::path(restartPath).parent_path();
+      o.outDir = !outDir.empty() ? std::filesystem::path(outDir)
+                 : restart       ? (checkpointDir.empty() ? std::filesystem::path(".") : checkpointDir)
+                                 : std::filesystem::path("runs") / c.name;
+      o.restart = restartPath;
       o.threads = threads;
       o.quiet = quiet;
       const undex::RunOutcome r = undex::runCase(c, o);
@@ -61,6 +78,9 @@ int main(int argc, char** argv) {
       return 0;
     }
   } catch (const undex::CaseError& e) {
+    std::cerr << "undex: error: " << e.what() << "\n";
+    return 2;
+  } catch (const undex::CheckpointError& e) {
     std::cerr << "undex: error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "core/particles.hpp"
@@ -45,6 +46,14 @@ class InterfaceLayer {
     return r;
   }
   const Params& params() const { return params_; }
+  /// Marker positions and velocities, x[k][f] (for checkpoints).
+  const std::array<std::vector<double>, D>& positions() const { return x_; }
+  const std::array<std::vector<double>, D>& velocities() const { return v_; }
+  /// Put the markers where a checkpoint had them (the same number of markers).
+  void restore(std::array<std::vector<double>, D> x, std::array<std::vector<double>, D> v) {
+    x_ = std::move(x);
+    v_ = std::move(v);
+  }
 
   /// Move the markers by dt with the mean of their velocity before and after, the latter
   /// the MLS interpolant u(x_f) = Σ_j φ_j(x_f) v_j (linear basis, cubic-spline weight,
@@ -89,8 +98,11 @@ class InterfaceLayer {
         for (int k = 0; k < D; ++k) d[k] = xi[k] - x_[k][f];
         const double r2 = norm2(d);
         if (r2 >= r0 * r0 || r2 == 0.0) return;
-        const double q = r0 / std::sqrt(r2);
-        const double mag = params_.strength * (std::pow(q, params_.n1) - std::pow(q, params_.n2)) / r2;
+        // Below r0/2 the force is held at its value there: a particle that starts on a
+        // marker (a face between lattice sites) must not get an unbounded kick.
+        const double r = std::sqrt(r2), rEff = std::max(r, 0.5 * r0);
+        const double q = r0 / rEff;
+        const double mag = params_.strength * (std::pow(q, params_.n1) - std::pow(q, params_.n2)) / (rEff * r);
         acc += mag * d;
       });
       for (int k = 0; k < D; ++k) P.a[k][i] += acc[k];

@@ -44,4 +44,11 @@ class InstabilityError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A checkpoint that cannot be written or used: names the file and the reason.
+class CheckpointError : public std::runtime_error {
+ public:
+  CheckpointError(const std::string& file, const std::string& reason)
+      : std::runtime_error(fmt::format("checkpoint {}: {}", file, reason)) {}
+};
+
 }  // namespace undex

@@ -1,5 +1,5 @@
 // What an underwater-explosion run measures at each output: the water shock front, the
-// detonation front, mixing and gaps at the gas-water interface, gauge pressures.
+// detonation front, mixing and gaps at the gas-water interface (gauges: probes.hpp).
 #pragma once
 
 #include <algorithm>
@@ -124,21 +124,6 @@ MixingCounts mixing(const Particles<D>& P, const CellList<D>& cells, const Mater
     if (std::isfinite(dg) && std::isfinite(dw) && dg + dw > CubicSpline<D>::kSupport * 0.5 * (hg + hw)) ++m.gaps;
   }
   return m;
-}
-
-/// Shepard-interpolated pressure Σ W p / Σ W at x over the particles whose support
-/// covers it; NaN where none does.
-template <int D>
-double gaugePressure(const Particles<D>& P, const CellList<D>& cells, const Vec<D>& x) {
-  double ws = 0.0, wp = 0.0;
-  cells.forEachCandidate(x, [&](std::uint32_t j) {
-    const double r = norm(P.position(j) - x);
-    if (r >= CubicSpline<D>::kSupport * P.h[j]) return;
-    const double w = CubicSpline<D>::value(r, P.h[j]);
-    ws += w;
-    wp += w * P.p[j];
-  });
-  return ws > 0.0 ? wp / ws : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace undex

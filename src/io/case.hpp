@@ -52,6 +52,15 @@ struct OutputSpec {
   bool initial = true;        ///< write a snapshot at the start time
   bool final = true;          ///< write a snapshot at the end time
   double progressSeconds = 2.0;  ///< wall seconds between progress lines
+  bool csv = true;               ///< snapshots as CSV (`formats` lists "csv")
+  bool vtu = true;               ///< snapshots as VTK XML for ParaView (`formats` lists "vtu")
+  /// Axisymmetric runs: also VTU snapshots revolved about the axis, each particle a ring of
+  /// this many points; 0 means none.
+  int revolveSegments = 0;
+  double gaugeInterval = 0.0;    ///< gauge rows at least this far apart [s]; 0 means every step
+  /// Simulated time between checkpoints [s]; 0: only at the end and on SIGINT/SIGTERM.
+  double checkpointInterval = 0.0;
+  double checkpointWallSeconds = 0.0;  ///< also one after this much wall-clock time [s]; 0 means none
 };
 
 enum class LatticeKind {
@@ -185,10 +194,20 @@ struct CutoutSpec {
   double margin = 0.0;   ///< extra distance kept [m]
 };
 
-/// Pressure gauges at fixed points: time histories in diagnostics/gauges.csv.
+/// Gauges at fixed points: pressure histories in diagnostics/gauges.csv, p, ρ and v in
+/// gauge_<name>.csv, their peak, arrival and impulse in gauge_summary.csv.
 struct GaugeSpec {
   std::string name;
   std::vector<double> position;
+};
+
+/// A line probe: the state at `points` evenly spaced points from `start` to `end`, at every
+/// snapshot time, in diagnostics/probe_<name>.csv.
+struct ProbeSpec {
+  std::string name;
+  std::vector<double> start;  ///< [m]
+  std::vector<double> end;    ///< [m]
+  int points = 0;             ///< ≥ 2, the ends included
 };
 
 struct CaseSpec {
@@ -207,6 +226,7 @@ struct CaseSpec {
   InterfaceSpec interface;
   CutoutSpec cutout;
   std::vector<GaugeSpec> gauges;
+  std::vector<ProbeSpec> probes;
 };
 
 /// Read, override and validate a case file. `overrides` are "dotted.key=VALUE" strings

@@ -82,11 +82,33 @@ TimeSpec readTime(const TableReader& root) {
   return spec;
 }
 
-OutputSpec readOutput(const TableReader& root, const TimeSpec& time) {
+/// output.formats: distinct strings, each "csv" or "vtu".
+void readFormats(const TableReader& o, OutputSpec& spec) {
+  const toml::node* node = o.find("formats");
+  if (!node) return;
+  const std::vector<std::string> allowed{"csv", "vtu"};
+  const toml::array* arr = node->as_array();
+  if (!arr) o.fail("formats", "expected an array of strings (allowed: csv, vtu), got " + describeNode(*node));
+  spec.csv = spec.vtu = false;
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    const toml::node& el = *arr->get(i);
+    const auto value = el.value_exact<std::string>();
+    if (!value) o.failElement("formats", i, "expected a string (allowed: csv, vtu), got " + describeNode(el));
+    if (std::find(allowed.begin(), allowed.end(), *value) == allowed.end())
+      o.context().fail(lineOf(&el), elementPath(o.keyPath("formats"), i),
+                       "unknown value '" + *value + "' (allowed: " + join(allowed) + ")", suggestion(*value, allowed));
+    bool& on = *value == "csv" ? spec.csv : spec.vtu;
+    if (on) o.failElement("formats", i, "'" + *value + "' is listed twice");
+    on = true;
+  }
+}
+
+OutputSpec readOutput(const TableReader& root, const TimeSpec& time, const GeometrySpec& geometry) {
   OutputSpec spec;
   const auto o = root.optionalTable("output");
   if (!o) return spec;
-  o->allowOnly({"times", "interval", "initial", "final", "progress_seconds"});
+  o->allowOnly({"times", "interval", "initial", "final", "progress_seconds", "formats", "revolve_segments",
+                "gauge_interval", "checkpoint_interval", "checkpoint_wall_seconds"});
   spec.times = o->numbers("times", {});
   for (std::size_t i = 0; i < spec.times.size(); ++i) {
     const double ti = spec.times[i];
@@ -107,6 +129,17 @@ OutputSpec readOutput(const TableReader& root, const TimeSpec& time) {
   spec.initial = o->boolean("initial", spec.initial);
   spec.final = o->boolean("final", spec.final);
   spec.progressSeconds = o->number("progress_seconds", spec.progressSeconds, Range::above(0.0));
+  readFormats(*o, spec);
+  spec.revolveSegments =
+      static_cast<int>(o->integer("revolve_segments", spec.revolveSegments, Range::between(0.0, true, 360.0, true)));
+  if (spec.revolveSegments > 0 && geometry.type != GeometryType::Axisymmetric)
+    o->fail("revolve_segments", "revolved snapshots are for axisymmetric geometry only, got " +
+                                    geometryName(geometry.type) + " (set it to 0 or leave it out)");
+  if (spec.revolveSegments > 0 && !spec.vtu)
+    o->fail("revolve_segments", "revolved snapshots are VTU files: output.formats must list \"vtu\"");
+  spec.gaugeInterval = o->number("gauge_interval", spec.gaugeInterval, Range::atLeast(0.0));
+  spec.checkpointInterval = o->number("checkpoint_interval", spec.checkpointInterval, Range::atLeast(0.0));
+  spec.checkpointWallSeconds = o->number("checkpoint_wall_seconds", spec.checkpointWallSeconds, Range::atLeast(0.0));
   return spec;
 }
 
@@ -436,6 +469,18 @@ void readBoundaries(const TableReader& root, CaseSpec& c) {
   }
 }
 
+/// A name that becomes part of the file name `file` (gauge_<name>.csv): letters, digits,
+/// '_', '-' and '.', not starting with '.'.
+void checkFileNamePart(const TableReader& t, std::string_view key, const std::string& name, const std::string& file) {
+  const bool safe = !name.empty() && name[0] != '.' && std::all_of(name.begin(), name.end(), [](char ch) {
+    return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '_' ||
+           ch == '-' || ch == '.';
+  });
+  if (!safe)
+    t.fail(key, fmt::format("must be letters, digits, '_', '-' and '.' (not first): it names the file {}, got '{}'",
+                            file, name));
+}
+
 /// [interface], [cutout], [[gauges]].
 void readExtras(const TableReader& root, CaseSpec& c) {
   if (const auto t = root.optionalTable("interface")) {
@@ -468,11 +513,50 @@ void readExtras(const TableReader& root, CaseSpec& c) {
       t.allowOnly({"name", "position"});
       GaugeSpec g;
       g.name = t.string("name", fmt::format("gauge{}", i));
+      checkFileNamePart(t, "name", g.name, "gauge_" + g.name + ".csv");
+      if (g.name == "summary") t.fail("name", "'summary' is taken: gauge_summary.csv is the summary of all gauges");
       g.position = t.requireNumbers("position", c.geometry.min.size(), perAxis(c.geometry.type));
       for (const auto& other : c.gauges)
         if (other.name == g.name) t.fail("name", "a gauge of this name exists already");
       c.gauges.push_back(g);
     }
+  }
+}
+
+/// [[probes]]: lines from `start` to `end`, both inside the domain, sampled at `points` points.
+void readProbes(const TableReader& root, CaseSpec& c) {
+  const toml::node* node = root.find("probes");
+  if (!node) return;
+  const toml::array* arr = node->as_array();
+  if (!arr) root.fail("probes", "expected an array of tables ([[probes]]), got " + describeNode(*node));
+  const auto dim = c.geometry.min.size();
+  const auto axes = axisNames(c.geometry.type);
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    const toml::node& el = *arr->get(i);
+    if (!el.is_table()) root.failElement("probes", i, "expected a table, got " + describeNode(el));
+    const TableReader t(*el.as_table(), elementPath("probes", i), root.context());
+    t.allowOnly({"name", "start", "end", "points"});
+    ProbeSpec p;
+    p.name = t.string("name", fmt::format("probe{}", i));
+    checkFileNamePart(t, "name", p.name, "probe_" + p.name + ".csv");
+    for (const auto& other : c.probes)
+      if (other.name == p.name) t.fail("name", "a probe of this name exists already");
+    p.start = t.requireNumbers("start", dim, perAxis(c.geometry.type));
+    p.end = t.requireNumbers("end", dim, perAxis(c.geometry.type));
+    for (const char* key : {"start", "end"}) {
+      const auto& x = std::string_view(key) == "start" ? p.start : p.end;
+      for (std::size_t k = 0; k < dim; ++k)
+        if (x[k] < c.geometry.min[k] || x[k] > c.geometry.max[k])
+          t.failElement(key, k,
+                        fmt::format("must lie within the domain along {}, [{}, {}] (geometry.min, geometry.max), "
+                                    "got {}",
+                                    axes[k], formatNumber(c.geometry.min[k]), formatNumber(c.geometry.max[k]),
+                                    formatNumber(x[k])));
+    }
+    if (p.start == p.end) t.fail("end", "must differ from start (a probe is a line)");
+    if (!t.has("points")) t.fail("points", "missing required key in [" + t.path() + "]");
+    p.points = static_cast<int>(t.integer("points", 0, Range::between(2.0, true, 10000.0, true)));
+    c.probes.push_back(p);
   }
 }
 
@@ -490,20 +574,21 @@ CaseSpec readCase(const std::string& text, const std::string& source,
 
   const TableReader root(table, "", ctx);
   root.allowOnly({"name", "geometry", "time", "output", "particles", "solver", "materials",
-                  "regions", "boundaries", "interface", "cutout", "gauges"});
+                  "regions", "boundaries", "interface", "cutout", "gauges", "probes"});
   CaseSpec c;
   c.source = source;
   c.name = root.string("name", defaultName);
   if (c.name.empty()) root.fail("name", "must not be empty");
   c.geometry = readGeometry(root);
   c.time = readTime(root);
-  c.output = readOutput(root, c.time);
+  c.output = readOutput(root, c.time, c.geometry);
   c.particles = readParticles(root, c.geometry);
   c.solver = readSolver(root);
   c.materials = readMaterials(root, ctx, c.geometry);
   c.regions = readRegions(root, c.geometry, c.materials, ctx);
   readBoundaries(root, c);
   readExtras(root, c);
+  readProbes(root, c);
   return c;
 }
 

@@ -105,6 +105,14 @@ std::string resolvedCaseToml(const CaseSpec& c) {
   output.insert("initial", c.output.initial);
   output.insert("final", c.output.final);
   output.insert("progress_seconds", c.output.progressSeconds);
+  toml::array formats;
+  if (c.output.csv) formats.push_back("csv");
+  if (c.output.vtu) formats.push_back("vtu");
+  output.insert("formats", std::move(formats));
+  output.insert("revolve_segments", c.output.revolveSegments);
+  output.insert("gauge_interval", c.output.gaugeInterval);
+  output.insert("checkpoint_interval", c.output.checkpointInterval);
+  output.insert("checkpoint_wall_seconds", c.output.checkpointWallSeconds);
   root.insert("output", std::move(output));
 
   toml::table particles;
@@ -234,6 +242,18 @@ std::string resolvedCaseToml(const CaseSpec& c) {
       gauges.push_back(std::move(t));
     }
     root.insert("gauges", std::move(gauges));
+  }
+  if (!c.probes.empty()) {
+    toml::array probes;
+    for (const auto& p : c.probes) {
+      toml::table t;
+      t.insert("name", p.name);
+      t.insert("start", toArray(p.start));
+      t.insert("end", toArray(p.end));
+      t.insert("points", p.points);
+      probes.push_back(std::move(t));
+    }
+    root.insert("probes", std::move(probes));
   }
 
   std::string header = "# Resolved case '" + c.name + "'";

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -11,36 +12,29 @@
 #include "diagnostics/explosion_diagnostics.hpp"
 #include "io/atomic_file.hpp"
 #include "io/case.hpp"
+#include "io/gauge_writer.hpp"
+#include "io/row_file.hpp"
 
 namespace undex {
 
 /// front.csv (time,<along>,<across>,p), interface.csv (time,<axes>), detonation.csv
-/// (time,<along>_front), mixing.csv (time,mixed_water,mixed_gas,gaps), gauges.csv
-/// (time,<names>) every step, and at the end envelope.csv (<axes>0, <axes>, p_max, t_max).
+/// (time,<along>_front), mixing.csv (time,mixed_water,mixed_gas,gaps), the gauges and
+/// probes of gauge_writer.hpp, and at the end envelope.csv (<axes>0, <axes>, p_max, t_max).
 template <int D>
 class DiagnosticsWriter {
  public:
-  DiagnosticsWriter(const std::filesystem::path& dir, const CaseSpec& c, MaterialClasses cls)
-      : dir_(dir / "diagnostics"), axes_(axisNames(c.geometry.type)), cls_(std::move(cls)), gauges_(c.gauges),
+  /// `resume`: a restarted run appends to the files of the run it continues (row_file.hpp).
+  DiagnosticsWriter(const std::filesystem::path& dir, const CaseSpec& c, MaterialClasses cls, bool resume = false)
+      : dir_(dir / "diagnostics"), axes_(axisNames(c.geometry.type)), cls_(std::move(cls)), gauges_(dir_, c, resume),
         bin_(c.particles.dx), axisymmetric_(c.geometry.type == GeometryType::Axisymmetric) {
     std::filesystem::create_directories(dir_);
     const std::string along = axes_[D - 1], across = axes_[0];
-    front_.open(dir_ / "front.csv");
-    front_ << "time," << along << (D > 1 ? "," + across : std::string()) << ",p\n";
-    iface_.open(dir_ / "interface.csv");
-    iface_ << "time";
-    for (const auto& a : axes_) iface_ << "," << a;
-    iface_ << "\n";
-    det_.open(dir_ / "detonation.csv");
-    det_ << "time," << along << "_front\n";
-    mix_.open(dir_ / "mixing.csv");
-    mix_ << "time,mixed_water,mixed_gas,gaps\n";
-    if (!gauges_.empty()) {
-      gauge_.open(dir_ / "gauges.csv");
-      gauge_ << "time";
-      for (const auto& g : gauges_) gauge_ << "," << g.name;
-      gauge_ << "\n";
-    }
+    openRowFile(front_, dir_ / "front.csv", "time," + along + (D > 1 ? "," + across : std::string()) + ",p\n", resume);
+    std::string ifaceHeader = "time";
+    for (const auto& a : axes_) ifaceHeader += "," + a;
+    openRowFile(iface_, dir_ / "interface.csv", ifaceHeader + "\n", resume);
+    openRowFile(det_, dir_ / "detonation.csv", "time," + along + "_front\n", resume);
+    openRowFile(mix_, dir_ / "mixing.csv", "time,mixed_water,mixed_gas,gaps\n", resume);
   }
 
   /// At an output time. Returns the mixing counts (for the log).
@@ -65,20 +59,14 @@ class DiagnosticsWriter {
     iface_.flush();
     det_.flush();
     mix_.flush();
+    gauges_.snapshot(P, sim.cells(), t);
     return m;
   }
 
   /// After every step.
   template <class Sim>
   void step(const Sim& sim) {
-    if (gauges_.empty()) return;
-    gauge_ << fmt::format("{:.9g}", sim.time());
-    for (const auto& g : gauges_) {
-      Vec<D> x;
-      for (int k = 0; k < D; ++k) x[k] = g.position[k];
-      gauge_ << fmt::format(",{:.6g}", gaugePressure(sim.particles(), sim.cells(), x));
-    }
-    gauge_ << "\n";
+    gauges_.step(sim.particles(), sim.cells(), sim.time());
   }
 
   /// At the end: the peak-pressure envelope of the non-explosive particles.
@@ -99,8 +87,26 @@ class DiagnosticsWriter {
       out << fmt::format("{:.6g},{:.9g}\n", env[id].p, env[id].t);
     }
     f.commit();
-    if (gauge_.is_open()) gauge_.flush();
+    gauges_.finish();
   }
+
+  /// For a checkpoint: every file written, and the running sums kept, so far.
+  void flush() {
+    for (auto* f : {&front_, &iface_, &det_, &mix_}) f->flush();
+    gauges_.flush();
+  }
+  /// The files rows are appended to (a restart cuts them back to their checkpointed sizes).
+  std::vector<std::filesystem::path> rowFiles() const {
+    std::vector<std::filesystem::path> files{dir_ / "front.csv", dir_ / "interface.csv", dir_ / "detonation.csv",
+                                             dir_ / "mixing.csv"};
+    for (auto& f : gauges_.rowFiles()) files.push_back(std::move(f));
+    return files;
+  }
+  std::map<std::string, std::vector<double>> saveState() const { return gauges_.saveState(); }
+  void restoreState(const std::map<std::string, std::vector<double>>& state) { gauges_.restoreState(state); }
+
+  /// The gauges' summaries, after finish().
+  const std::vector<GaugeResult>& gaugeSummaries() const { return gauges_.summaries(); }
 
   static constexpr double kAtmosphere = 101325.0;
 
@@ -108,10 +114,10 @@ class DiagnosticsWriter {
   std::filesystem::path dir_;
   std::vector<std::string> axes_;
   MaterialClasses cls_;
-  std::vector<GaugeSpec> gauges_;
+  GaugeWriter<D> gauges_;
   double bin_;
   bool axisymmetric_;
-  std::ofstream front_, iface_, det_, mix_, gauge_;
+  std::ofstream front_, iface_, det_, mix_;
 };
 
 }  // namespace undex

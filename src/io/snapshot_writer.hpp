@@ -49,6 +49,21 @@ class SnapshotWriter {
       f.commit();
     }
     entries_.push_back({time, name});
+    writeIndex();
+  }
+
+  /// A restarted run: continue after the snapshots written at `times`, index.csv listing
+  /// just those (later ones, of a run killed after its checkpoint, get written again).
+  void resume(const std::vector<double>& times) {
+    entries_.clear();
+    for (const double t : times) entries_.push_back({t, fmt::format("{:04d}.csv", entries_.size())});
+    writeIndex();
+  }
+
+  std::size_t count() const { return entries_.size(); }
+
+ private:
+  void writeIndex() const {
     AtomicFile idx(dir_ / "index.csv");
     idx.stream() << "index,time,file\n";
     for (std::size_t k = 0; k < entries_.size(); ++k)
@@ -56,9 +71,6 @@ class SnapshotWriter {
     idx.commit();
   }
 
-  std::size_t count() const { return entries_.size(); }
-
- private:
   struct Entry {
     double time;
     std::string file;

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <map>
@@ -13,9 +14,12 @@
 
 #include "core/version.hpp"
 #include "io/atomic_file.hpp"
+#include "io/checkpoint.hpp"
 #include "io/progress.hpp"
 #include "io/diagnostics_writer.hpp"
-#include "io/snapshot_writer.hpp"
+#include "io/row_file.hpp"
+#include "io/snapshot_outputs.hpp"
+#include "sim/interrupt.hpp"
 #include "sim/simulation.hpp"
 
 namespace undex {
@@ -96,6 +100,39 @@ std::string infoTyped(const CaseSpec& c) {
   return s;
 }
 
+/// The keys a restart may override: they change neither the particles nor their steps.
+constexpr const char* kRestartKeys[] = {"output.progress_seconds", "output.checkpoint_interval",
+                                        "output.checkpoint_wall_seconds", "time.max_steps"};
+
+/// The real particles' positions by id.
+template <int D>
+std::vector<std::array<double, D>> positionsById(const Particles<D>& P) {
+  std::vector<std::array<double, D>> x(P.nReal);
+  for (std::size_t i = 0; i < P.nReal; ++i)
+    for (int k = 0; k < D; ++k) x[static_cast<std::size_t>(P.id[i])][k] = P.x[k][i];
+  return x;
+}
+
+/// Reads the checkpoint into `sim` (built from the checkpoint's case) and returns where
+/// the outputs stood.
+template <int D>
+OutputProgress restoreCheckpoint(Simulation<D>& sim, const std::filesystem::path& file) {
+  Checkpoint<D> ck = readCheckpoint<D>(file);
+  try {
+    sim.restore(std::move(ck.state));
+  } catch (const std::invalid_argument& e) {
+    throw CheckpointError(file.string(), e.what());
+  }
+  return std::move(ck.output);
+}
+
+/// The first checkpoint time time.start + k·interval after t (∞ without an interval).
+double nextCheckpointTime(const CaseSpec& c, double t) {
+  const double dt = c.output.checkpointInterval;
+  if (!(dt > 0.0)) return INFINITY;
+  return c.time.start + dt * (std::floor((t - c.time.start) / dt * (1.0 + 1e-12)) + 1.0);
+}
+
 template <int D>
 RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
   namespace fs = std::filesystem;
@@ -104,43 +141,60 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - wallStart).count(); };
 
   Simulation<D> sim(c);  // may throw CaseError: nothing written yet
+  // Not in a checkpoint: the start sums and positions, rebuilt with the Simulation.
+  const auto start = sim.conservation();
+  const std::vector<std::array<double, D>> initialPositions = positionsById(sim.particles());
+  const bool restart = !o.restart.empty();
+  OutputProgress resumed;  // where a restarted run's outputs stood
+  if (restart) resumed = restoreCheckpoint(sim, o.restart);  // may throw CheckpointError: nothing written yet
+  const long restarts = restart ? resumed.restarts + 1 : 0;
+
   fs::create_directories(o.outDir);
   {
     AtomicFile f(o.outDir / "case.toml");
     f.stream() << resolvedCaseToml(c);
     f.commit();
   }
-  std::ofstream log(o.outDir / "undex.log");
+  std::ofstream log(o.outDir / "undex.log", restart ? std::ios::app : std::ios::trunc);
   const int threads = omp_get_max_threads();
-  log << fmt::format("undex {} — case {} ({})\n", kVersion, c.name, c.source);
+  if (restart)
+    log << fmt::format("undex {} — restart {} of case {} ({}) from {} at t = {:.6e} s, step {}\n", kVersion, restarts,
+                       c.name, c.source, o.restart.string(), sim.time(), sim.counters().steps);
+  else
+    log << fmt::format("undex {} — case {} ({})\n", kVersion, c.name, c.source);
   log << fmt::format("geometry {}, {} particles, {} threads, formulation {}\n", geometryName(c.geometry.type),
                      sim.particles().nReal, threads, c.solver.formulation == Formulation::Mls ? "mls" : "conservative");
-  log << fmt::format("first dt {:.4e} s\n", sim.firstTimeStep());
+  if (!restart) log << fmt::format("first dt {:.4e} s\n", sim.firstTimeStep());
 
-  const auto start = sim.conservation();
-  SnapshotWriter snaps(o.outDir, axisNames(c.geometry.type), !sim.explosives().empty());
+  SnapshotOutputs snaps(o.outDir, c, !sim.explosives().empty());
+  std::vector<double> snapshotTimesWritten = resumed.snapshotTimes;
+  if (restart) snaps.resume(snapshotTimesWritten);
   for (const auto& x : sim.explosives())
     for (const auto& w : x.warnings) {
       log << "WARNING: " << w << "\n";
       std::fprintf(stderr, "undex: warning: %s\n", w.c_str());
     }
   const std::vector<double> outTimes = snapshotTimes(c);
-  std::size_t next = 0;
+  std::size_t next = resumed.nextSnapshot;
   std::optional<DiagnosticsWriter<D>> diag;
-  std::vector<std::array<double, D>> initialPositions;
-  if (!sim.explosives().empty() || !c.gauges.empty()) {
+  if (!sim.explosives().empty() || !c.gauges.empty() || !c.probes.empty()) {
     MaterialClasses cls;
     for (std::size_t k = 0; k < c.materials.size(); ++k) cls.explosive.push_back(c.materials[k].detonation.has_value());
-    diag.emplace(o.outDir, c, cls);
-    const auto& P0 = sim.particles();
-    initialPositions.resize(P0.nReal);
-    for (std::size_t i = 0; i < P0.nReal; ++i)
-      for (int k = 0; k < D; ++k) initialPositions[static_cast<std::size_t>(P0.id[i])][k] = P0.x[k][i];
+    for (const auto& [file, size] : resumed.appendedFiles) truncateRowFile(o.outDir / file, size);
+    diag.emplace(o.outDir, c, cls, restart);
+    if (restart) {
+      try {
+        diag->restoreState(resumed.accumulators);
+      } catch (const std::invalid_argument& e) {
+        throw CheckpointError(o.restart.string(), e.what());
+      }
+    }
     log << fmt::format("interface markers {}, water particles cut out {}\n", sim.interfaceLayer().size(),
                        sim.cutCount());
   }
   auto writeOutput = [&] {
     snaps.write(sim.particles(), sim.time());
+    snapshotTimesWritten.push_back(sim.time());
     std::string extra;
     if (diag) {
       const MixingCounts m = diag->output(sim);
@@ -149,7 +203,43 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
     log << fmt::format("snapshot {} at t = {:.6e} s, step {}{}\n", snaps.count() - 1, sim.time(),
                        sim.counters().steps, extra);
   };
-  if (!outTimes.empty() && outTimes[0] <= c.time.start) {
+
+  // Checkpoints: every output.checkpoint_interval of simulated time (after the step that
+  // reaches it: steps are not shortened for them, so they do not change the run), every
+  // output.checkpoint_wall_seconds, at the end and on SIGINT/SIGTERM.
+  const fs::path checkpointFile = o.outDir / "checkpoint.h5";
+  std::optional<fs::path> lastCheckpoint;
+  if (restart) lastCheckpoint = o.restart;
+  double nextCheckpoint = nextCheckpointTime(c, sim.time()), lastCheckpointWall = 0.0;
+  auto saveCheckpoint = [&] {
+    Checkpoint<D> ck{kVersion, resolvedCaseToml(c), c.source, sim.state(), {}};
+    ck.output.nextSnapshot = next;
+    ck.output.snapshotTimes = snapshotTimesWritten;
+    ck.output.wallSeconds = resumed.wallSeconds + elapsed();
+    ck.output.restarts = restarts;
+    if (diag) {
+      diag->flush();
+      for (const auto& f : diag->rowFiles())
+        ck.output.appendedFiles.emplace_back(fs::relative(f, o.outDir).generic_string(),
+                                             fs::exists(f) ? fs::file_size(f) : 0);
+      ck.output.accumulators = diag->saveState();
+    }
+    try {
+      writeCheckpoint(checkpointFile, ck);
+    } catch (const CheckpointError& e) {  // a run goes on without: the previous one stays
+      log << "WARNING: " << e.what() << "\n";
+      std::fprintf(stderr, "undex: warning: %s\n", e.what());
+      return;
+    }
+    lastCheckpoint = checkpointFile;
+    lastCheckpointWall = elapsed();
+    log << fmt::format("checkpoint at t = {:.6e} s, step {}: {}\n", sim.time(), sim.counters().steps,
+                       checkpointFile.string());
+    log.flush();
+  };
+
+  InterruptGuard interrupt;  // before the first snapshot: once it exists, SIGINT checkpoints
+  if (!restart && !outTimes.empty() && outTimes[0] <= c.time.start) {
     writeOutput();
     ++next;
   }
@@ -170,7 +260,20 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
         writeOutput();
         ++next;
       }
-      progress.update(sim.counters().steps, sim.time(), dt, (sim.time() - c.time.start) / span, elapsed(),
+      if (const int sig = interrupt.received(); sig != 0 && sim.time() < c.time.end) {  // at the end: completed
+        out = RunOutcome{128 + sig, "interrupted",
+                         fmt::format("stopped by {} at t = {:.6e} s, step {}", signalName(sig), sim.time(),
+                                     sim.counters().steps)};
+        break;
+      }
+      const bool wallDue =
+          c.output.checkpointWallSeconds > 0.0 && elapsed() - lastCheckpointWall >= c.output.checkpointWallSeconds;
+      if (sim.time() < c.time.end && (sim.time() >= nextCheckpoint || wallDue)) {  // the end writes one anyway
+        saveCheckpoint();
+        nextCheckpoint = nextCheckpointTime(c, sim.time());
+      }
+      progress.update(sim.counters().steps, sim.time(), dt, (sim.time() - c.time.start) / span,
+                      resumed.wallSeconds + elapsed(),
                       sim.particles().nReal);
     }
   } catch (const InstabilityError& e) {
@@ -180,7 +283,13 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
   }
   progress.finish();
   if (diag) diag->finish(sim, initialPositions);
-  const double wall = elapsed();
+  if (out.status != "unstable") saveCheckpoint();  // after an instability the last good one stays
+  if (out.status == "interrupted")
+    out.message += lastCheckpoint == checkpointFile
+                       ? fmt::format("; checkpoint {}; continue with: undex run --restart {}", checkpointFile.string(),
+                                     checkpointFile.string())
+                       : std::string("; no checkpoint could be written");
+  const double wall = resumed.wallSeconds + elapsed();
   const auto end = sim.conservation();
   const auto& cnt = sim.counters();
 
@@ -208,6 +317,8 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
   j["particles_cut_out"] = sim.cutCount();
   j["wall_crossings"] = cnt.wallCrossings;
   j["snapshots"] = snaps.count();
+  j["restarts"] = restarts;
+  if (lastCheckpoint) j["checkpoint"] = lastCheckpoint->string();
   j["conservation"]["start"] = sumsJson(start);
   j["conservation"]["end"] = sumsJson(end);
   // Energy balance: what the fluid gained minus what the boundaries did on it, relative
@@ -233,6 +344,14 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
     j["explosives"] = ex;
     j["conservation"]["chemical_energy_released"] = sim.chemicalEnergyReleased();
   }
+  if (diag && !c.gauges.empty()) {
+    nlohmann::json gauges = nlohmann::json::array();
+    for (const auto& g : diag->gaugeSummaries())
+      gauges.push_back({{"name", g.name}, {"position", g.position}, {"p_ambient", g.summary.ambient},
+                        {"p_peak", g.summary.peak}, {"t_peak", g.summary.peakTime},
+                        {"arrival_time", g.summary.arrivalTime}, {"impulse", g.summary.impulse}});
+    j["gauges"] = gauges;
+  }
   j["status"] = out.status;
   if (!out.message.empty()) j["message"] = out.message;
   {
@@ -247,6 +366,23 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
 }
 
 }  // namespace
+
+CaseSpec checkpointCase(const std::filesystem::path& checkpoint, const std::vector<std::string>& overrides) {
+  const CheckpointInfo info = readCheckpointInfo(checkpoint);
+  for (const std::string& o : overrides) {
+    const std::string key = o.substr(0, o.find('='));
+    const auto trimmed = key.substr(0, key.find_last_not_of(" \t") + 1);
+    if (std::find(std::begin(kRestartKeys), std::end(kRestartKeys), trimmed) == std::end(kRestartKeys))
+      throw CaseError("--set", 0, trimmed,
+                      fmt::format("cannot be changed on a restart (from --set {}): the run continues the case of its "
+                                  "checkpoint; only output.progress_seconds, output.checkpoint_interval, "
+                                  "output.checkpoint_wall_seconds and time.max_steps may be",
+                                  o));
+  }
+  CaseSpec c = readCaseText(info.caseToml, fmt::format("{} (its case)", checkpoint.string()), overrides);
+  c.source = info.caseSource;
+  return c;
+}
 
 RunOutcome runCase(const CaseSpec& c, const RunOptions& o) {
   if (o.threads > 0) omp_set_num_threads(o.threads);

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "io/case.hpp"
 
@@ -12,17 +13,27 @@ struct RunOptions {
   std::filesystem::path outDir;  ///< where case.toml, snapshots/, summary.json and undex.log go
   int threads = 0;               ///< OpenMP threads; 0 = all cores
   bool quiet = false;            ///< no progress line
+  /// Continue the run saved in this checkpoint (the case must be checkpointCase(restart)):
+  /// outputs in outDir are appended to, snapshots numbered on.
+  std::filesystem::path restart;
 };
 
 struct RunOutcome {
-  int exitCode = 0;       ///< 0 completed, 3 unstable
-  std::string status;     ///< "completed" or "unstable"
-  std::string message;    ///< the diagnostic when unstable
+  int exitCode = 0;       ///< 0 completed, 3 unstable, 128 + the signal when interrupted (130, 143)
+  std::string status;     ///< "completed", "stopped at time.max_steps", "unstable" or "interrupted"
+  std::string message;    ///< the diagnostic when unstable; when interrupted, where the checkpoint is
 };
 
 /// Runs the case. The Simulation is built (and the case checked against its particles)
 /// before anything is written, so a case that cannot start leaves no output.
 RunOutcome runCase(const CaseSpec& c, const RunOptions& o);
+
+/// The case of a checkpoint, for `undex run --restart`: its resolved case text read back
+/// (case_file as first given), with `overrides` of the keys that change neither the
+/// particles nor their steps (output.progress_seconds, output.checkpoint_interval,
+/// output.checkpoint_wall_seconds, time.max_steps). Throws CheckpointError (missing,
+/// damaged, another version) or CaseError (another key overridden).
+CaseSpec checkpointCase(const std::filesystem::path& checkpoint, const std::vector<std::string>& overrides = {});
 
 /// What `undex info` prints: particle counts per material, memory estimate, first dt.
 std::string caseInfo(const CaseSpec& c);

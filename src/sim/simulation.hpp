@@ -108,6 +108,9 @@ class Simulation {
     if (!layer_.empty()) layer_.initialise(P_, cells_);
     dtFirst_ = stableTimeStep(P_, opt_.viscosity, limits_, burnSpeed_);
     checkState("initial state");
+    if (!(dtFirst_ > 0.0) || !std::isfinite(dtFirst_))
+      throw InstabilityError(fmt::format("the initial state allows no time step (dt = {:.3e} s); {}", dtFirst_,
+                                         describeStepLimiter()));
   }
 
   double time() const { return t_; }
@@ -143,32 +146,63 @@ class Simulation {
     return s;
   }
 
+  /// What a checkpoint saves (src/io/checkpoint.hpp: every member, saved or rebuilt, and why).
+  struct State {
+    Particles<D> particles;  ///< real and mirror particles, derivatives of the last evaluate()
+    std::array<std::vector<double>, D> markerX, markerV;  ///< interface markers
+    std::vector<Peak> envelope;
+    RunCounters counters;
+    double t = 0.0, dtFirst = 0.0, dtLast = 0.0;
+    double boundaryPower = 0.0, boundaryWork = 0.0;
+    double cellSize = 0.0, cellRadius = 0.0;  ///< of the neighbour cells of the last evaluate()
+    std::size_t cutCount = 0;
+  };
+  State state() const {
+    return State{P_, layer_.positions(), layer_.velocities(), envelope_, counters_, t_, dtFirst_, dtLast_,
+                 boundaryPower_, boundaryWork_, cells_.cellSize(), cells_.defaultRadius(), cutCount_};
+  }
+  /// Continue from a saved state. *this must be freshly built from the same case: what the
+  /// case determines stays, the rest is replaced. Throws std::invalid_argument when the
+  /// state does not fit the case (particle, marker or cut-out counts, masses, materials).
+  void restore(State s) {
+    const Particles<D>& Q = s.particles;
+    auto mismatch = [](const std::string& what) { throw std::invalid_argument("it does not fit its case: " + what); };
+    if (Q.nReal != P_.nReal || s.envelope.size() != envelope_.size())
+      mismatch(fmt::format("{} real particles, the case makes {}", Q.nReal, P_.nReal));
+    if (s.markerX[0].size() != layer_.size())
+      mismatch(fmt::format("{} interface markers, the case lays {}", s.markerX[0].size(), layer_.size()));
+    if (s.cutCount != cutCount_) mismatch(fmt::format("{} particles cut out, the case cuts {}", s.cutCount, cutCount_));
+    const std::vector<std::size_t> byId = orderById(P_);
+    for (std::size_t i = 0; i < Q.nReal; ++i) {
+      const std::size_t j = byId[static_cast<std::size_t>(Q.id[i])];
+      if (Q.m[i] != P_.m[j] || Q.mat[i] != P_.mat[j])
+        mismatch(fmt::format("particle {} has mass {:g} and material {}, the case gives {:g} and {}", Q.id[i], Q.m[i],
+                             Q.mat[i], P_.m[j], P_.mat[j]));
+    }
+    P_ = std::move(s.particles);
+    layer_.restore(std::move(s.markerX), std::move(s.markerV));
+    envelope_ = std::move(s.envelope);
+    counters_ = s.counters;
+    t_ = s.t;
+    dtFirst_ = s.dtFirst;
+    dtLast_ = s.dtLast;
+    boundaryPower_ = s.boundaryPower;
+    boundaryWork_ = s.boundaryWork;
+    walls_.setTime(t_);
+    if (piston_) piston_->setTime(t_);
+    cells_.build(P_.x, P_.size(), s.cellSize, s.cellRadius);
+  }
+
   /// Advance one step toward tTarget (never past it); returns the step taken.
   /// Throws InstabilityError when the state goes bad or the step collapses.
   double step(double tTarget) {
     double dt = stableTimeStep(P_, opt_.viscosity, limits_, burnSpeed_);
     if (case_.time.dtMax > 0.0) dt = std::min(dt, case_.time.dtMax);
-    if (!(dt >= case_.time.dtCollapse * dtFirst_)) {
-      // Name the particle that sets the step, for the diagnostic.
-      std::size_t worst = 0;
-      double worstDt = INFINITY;
-      for (std::size_t i = 0; i < P_.nReal; ++i) {
-        double a2 = 0.0;
-        for (int k = 0; k < D; ++k) a2 += P_.a[k][i] * P_.a[k][i];
-        const double dti = std::min(P_.h[i] / (P_.c[i] + 1e-300), a2 > 0 ? std::sqrt(P_.h[i] / std::sqrt(a2)) : INFINITY);
-        if (dti < worstDt) worstDt = dti, worst = i;
-      }
-      std::string pos;
-      for (int k = 0; k < D; ++k) pos += fmt::format("{}{:.6g}", k ? ", " : "", P_.x[k][worst]);
-      double a2 = 0.0;
-      for (int k = 0; k < D; ++k) a2 += P_.a[k][worst] * P_.a[k][worst];
+    if (!(dt > 0.0) || !(dt >= case_.time.dtCollapse * dtFirst_)) {
       throw InstabilityError(fmt::format(
           "time step collapsed to {:.3e} s at t = {:.6e} s, step {} (first step {:.3e} s, limit "
-          "time.dt_collapse = {:g}); it is set by particle {} (material '{}') at ({}): h = {:.3g} m, c = {:.4g} m/s, "
-          "|a| = {:.3g} m/s², rho = {:.4g}, p = {:.4g}",
-          dt, t_, counters_.steps, dtFirst_, case_.time.dtCollapse, P_.id[worst],
-          case_.materials[static_cast<std::size_t>(P_.mat[worst])].name, pos, P_.h[worst], P_.c[worst],
-          std::sqrt(a2), P_.rho[worst], P_.p[worst]));
+          "time.dt_collapse = {:g}); {}",
+          dt, t_, counters_.steps, dtFirst_, case_.time.dtCollapse, describeStepLimiter()));
     }
     bool reaches = false;
     if (t_ + dt >= tTarget) {
@@ -202,6 +236,27 @@ class Simulation {
 
  private:
   static constexpr long kSortInterval = 16;  ///< steps between re-sorts by cell
+  static constexpr double kCellPerH = 1.4;   ///< cell side / mean h
+
+  /// "it is set by particle N (material 'M') at (x): h, c, |a|, rho, p", for the diagnostics.
+  std::string describeStepLimiter() const {
+    std::size_t worst = 0;
+    double worstDt = INFINITY;
+    for (std::size_t i = 0; i < P_.nReal; ++i) {
+      double a2 = 0.0;
+      for (int k = 0; k < D; ++k) a2 += P_.a[k][i] * P_.a[k][i];
+      const double dti = std::min(P_.h[i] / (P_.c[i] + 1e-300), a2 > 0 ? std::sqrt(P_.h[i] / std::sqrt(a2)) : INFINITY);
+      if (!(dti >= worstDt)) worstDt = dti, worst = i;
+    }
+    std::string pos;
+    for (int k = 0; k < D; ++k) pos += fmt::format("{}{:.6g}", k ? ", " : "", P_.x[k][worst]);
+    double a2 = 0.0;
+    for (int k = 0; k < D; ++k) a2 += P_.a[k][worst] * P_.a[k][worst];
+    return fmt::format("it is set by particle {} (material '{}') at ({}): h = {:.3g} m, c = {:.4g} m/s, "
+                       "|a| = {:.3g} m/s², rho = {:.4g}, p = {:.4g}",
+                       P_.id[worst], case_.materials[static_cast<std::size_t>(P_.mat[worst])].name, pos, P_.h[worst],
+                       P_.c[worst], std::sqrt(a2), P_.rho[worst], P_.p[worst]);
+  }
 
   /// p and c of the real particles from their EOS; a burning explosive has p = F p_JWL
   /// (and the products' sound speed, an upper bound that keeps dt safe).
@@ -247,19 +302,32 @@ class Simulation {
     }
   }
 
-  double maxSmoothingLength() const {
-    double hMax = 0.0;
-    for (std::size_t i = 0; i < P_.nReal; ++i) hMax = std::max(hMax, P_.h[i]);
-    return hMax;
+  /// The largest and the mean smoothing length of the real particles.
+  std::pair<double, double> smoothingLengthRange() const {
+    double hMax = 0.0, hSum = 0.0;
+    for (std::size_t i = 0; i < P_.nReal; ++i) {
+      hMax = std::max(hMax, P_.h[i]);
+      hSum += P_.h[i];
+    }
+    return {hMax, P_.nReal > 0 ? hSum / static_cast<double>(P_.nReal) : hMax};
+  }
+
+  /// Bin the first n particles: cells of side kCellPerH · mean h, so that a particle of
+  /// typical h looks at the cells within two of its own and one with a large h (the
+  /// expanding products) at more of them, rather than every particle at cells sized for
+  /// the largest h; queries without a radius use 2 h_max.
+  void binParticles(std::size_t n) {
+    const auto [hMax, hMean] = smoothingLengthRange();
+    cells_.build(P_.x, n, kCellPerH * hMean, CubicSpline<D>::kSupport * hMax);
   }
 
   /// Mirror particles, neighbour structure and right-hand side at the current state.
   void evaluate() {
-    const double reach = CubicSpline<D>::kSupport * maxSmoothingLength();
+    const double reach = CubicSpline<D>::kSupport * smoothingLengthRange().first;
     P_.resizeState(P_.nReal);
     if (piston_) piston_->build(P_, reach);
     walls_.build(P_, reach);
-    cells_.build(P_.x, P_.size(), reach);
+    binParticles(P_.size());
     const RhsStats st = case_.solver.formulation == Formulation::Mls ? computeRhsMls(P_, cells_, opt_)
                                                                      : computeRhsConservative(P_, cells_, opt_);
     counters_.pairs += st.pairs;
@@ -421,7 +489,7 @@ class Simulation {
   void sortByCell() {
     const std::size_t n = P_.nReal;
     P_.resizeState(n);
-    cells_.build(P_.x, n, CubicSpline<D>::kSupport * maxSmoothingLength());
+    binParticles(n);
     const auto order = cells_.order();
     auto permute = [&](auto& vec) {
       using T = typename std::decay_t<decltype(vec)>::value_type;

@@ -1,0 +1,247 @@
+// Checkpoint files: the layout is in docs/outputs.md § checkpoint.h5.
+#include "io/checkpoint.hpp"
+
+#include <fmt/format.h>
+
+#include <sstream>
+#include <tuple>
+
+#include "core/error.hpp"
+#include "core/version.hpp"
+#include "io/hdf5_file.hpp"
+
+namespace undex {
+
+namespace {
+
+/// Every particle array under its dataset name: f(name, array, perReal) with perReal true
+/// for the derivatives (nReal entries) and false for the state (real and mirror). One list
+/// for writing and reading, so the two cannot drift apart.
+template <class Ps, class F>
+void forEachParticleArray(Ps& P, F&& f) {
+  constexpr int D = static_cast<int>(std::tuple_size_v<std::remove_cvref_t<decltype(P.x)>>);
+  for (int k = 0; k < D; ++k) f(fmt::format("x{}", k), P.x[k], false);
+  for (int k = 0; k < D; ++k) f(fmt::format("v{}", k), P.v[k], false);
+  f("m", P.m, false);
+  f("rho", P.rho, false);
+  f("e", P.e, false);
+  f("h", P.h, false);
+  f("p", P.p, false);
+  f("c", P.c, false);
+  f("mat", P.mat, false);
+  f("id", P.id, false);
+  f("burn", P.burn, false);
+  f("t_light", P.tLight, false);
+  for (int k = 0; k < D; ++k) f(fmt::format("a{}", k), P.a[k], true);
+  f("drho", P.drho, true);
+  f("de", P.de, true);
+  f("dh", P.dh, true);
+  f("max_mu", P.maxMu, true);
+  f("boundary_power", P.boundaryPower, true);
+  f("fallback", P.fallback, true);
+}
+
+std::string appendedFilesText(const std::vector<std::pair<std::string, std::uint64_t>>& files) {
+  std::string s;
+  for (const auto& [name, size] : files) s += fmt::format("{} {}\n", size, name);
+  return s;
+}
+
+std::vector<std::pair<std::string, std::uint64_t>> parseAppendedFiles(const std::string& text) {
+  std::vector<std::pair<std::string, std::uint64_t>> files;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    const std::size_t space = line.find(' ');
+    if (space == std::string::npos) throw std::runtime_error("output/appended_files: a line without a size");
+    files.emplace_back(line.substr(space + 1), std::stoull(line.substr(0, space)));
+  }
+  return files;
+}
+
+void checkHeader(const Hdf5File& f) {
+  const auto format = f.attribute<std::int64_t>(".", "format");
+  if (format != kCheckpointFormat)
+    throw std::runtime_error(fmt::format("checkpoint format {}, this undex reads format {}", format, kCheckpointFormat));
+  const std::string version = f.stringAttribute(".", "undex_version");
+  if (version != kVersion)
+    throw std::runtime_error(fmt::format("written by undex {}, this is undex {}; a run continues bit for bit only with "
+                                         "the program that started it",
+                                         version, kVersion));
+}
+
+Hdf5File openCheckpoint(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) throw std::runtime_error("no such file");
+  if (!std::filesystem::is_regular_file(file, ec)) throw std::runtime_error("not a regular file");
+  return Hdf5File::openReadOnly(file);
+}
+
+}  // namespace
+
+CheckpointInfo readCheckpointInfo(const std::filesystem::path& file) {
+  try {
+    const Hdf5File f = openCheckpoint(file);
+    checkHeader(f);
+    CheckpointInfo info;
+    info.undexVersion = f.stringAttribute(".", "undex_version");
+    info.caseToml = f.readString("case_toml");
+    info.caseSource = f.readString("case_source");
+    info.dimension = static_cast<int>(f.attribute<std::int64_t>(".", "dimension"));
+    info.time = f.attribute<double>(".", "time");
+    info.steps = static_cast<long>(f.attribute<std::int64_t>(".", "steps"));
+    if (info.dimension < 1 || info.dimension > 3) throw std::runtime_error(fmt::format("dimension {}", info.dimension));
+    return info;
+  } catch (const std::runtime_error& e) {
+    throw CheckpointError(file.string(), e.what());
+  }
+}
+
+template <int D>
+void writeCheckpoint(const std::filesystem::path& file, const Checkpoint<D>& c) {
+  const std::filesystem::path tmp = file.string() + ".tmp";
+  try {
+    Hdf5File f = Hdf5File::create(tmp);
+    const auto& s = c.state;
+    f.setAttribute(".", "format", kCheckpointFormat);
+    f.setAttribute(".", "undex_version", c.undexVersion);
+    f.setAttribute(".", "dimension", std::int64_t{D});
+    f.setAttribute(".", "time", s.t);
+    f.setAttribute(".", "dt_first", s.dtFirst);
+    f.setAttribute(".", "dt_last", s.dtLast);
+    f.setAttribute(".", "boundary_power", s.boundaryPower);
+    f.setAttribute(".", "boundary_work", s.boundaryWork);
+    f.setAttribute(".", "cell_size", s.cellSize);
+    f.setAttribute(".", "cell_radius", s.cellRadius);
+    f.setAttribute(".", "steps", std::int64_t{s.counters.steps});
+    f.setAttribute(".", "pairs", std::uint64_t{s.counters.pairs});
+    f.setAttribute(".", "fallbacks", std::uint64_t{s.counters.fallbacks});
+    f.setAttribute(".", "wall_crossings", std::uint64_t{s.counters.wallCrossings});
+    f.setAttribute(".", "cut_count", std::uint64_t{s.cutCount});
+    f.writeString("case_toml", c.caseToml);
+    f.writeString("case_source", c.caseSource);
+
+    f.createGroup("particles");
+    f.setAttribute("particles", "n_real", std::uint64_t{s.particles.nReal});
+    forEachParticleArray(s.particles, [&](const std::string& name, const auto& v, bool) { f.writeArray("particles/" + name, v); });
+
+    f.createGroup("interface");
+    for (int k = 0; k < D; ++k) {
+      f.writeArray(fmt::format("interface/x{}", k), s.markerX[k]);
+      f.writeArray(fmt::format("interface/v{}", k), s.markerV[k]);
+    }
+
+    f.createGroup("envelope");
+    std::vector<double> col(s.envelope.size());
+    auto column = [&](const std::string& name, auto get) {
+      for (std::size_t i = 0; i < s.envelope.size(); ++i) col[i] = get(s.envelope[i]);
+      f.writeArray("envelope/" + name, col);
+    };
+    column("p", [](const auto& pk) { return pk.p; });
+    column("t", [](const auto& pk) { return pk.t; });
+    for (int k = 0; k < D; ++k) column(fmt::format("x{}", k), [k](const auto& pk) { return pk.x[k]; });
+
+    const OutputProgress& o = c.output;
+    f.createGroup("output");
+    f.setAttribute("output", "next_snapshot", std::uint64_t{o.nextSnapshot});
+    f.setAttribute("output", "wall_seconds", o.wallSeconds);
+    f.setAttribute("output", "restarts", std::int64_t{o.restarts});
+    f.writeArray("output/snapshot_times", o.snapshotTimes);
+    f.writeString("output/appended_files", appendedFilesText(o.appendedFiles));
+    f.createGroup("output/accumulators");
+    for (const auto& [name, values] : o.accumulators) f.writeArray("output/accumulators/" + name, values);
+    f.close();
+    std::filesystem::rename(tmp, file);
+  } catch (const std::exception& e) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw CheckpointError(file.string(), std::string("cannot write it: ") + e.what());
+  }
+}
+
+template <int D>
+Checkpoint<D> readCheckpoint(const std::filesystem::path& file) {
+  try {
+    const Hdf5File f = openCheckpoint(file);
+    checkHeader(f);
+    Checkpoint<D> c;
+    auto& s = c.state;
+    const auto dim = f.attribute<std::int64_t>(".", "dimension");
+    if (dim != D) throw std::runtime_error(fmt::format("dimension {}, expected {}", dim, D));
+    c.undexVersion = f.stringAttribute(".", "undex_version");
+    c.caseToml = f.readString("case_toml");
+    c.caseSource = f.readString("case_source");
+    s.t = f.attribute<double>(".", "time");
+    s.dtFirst = f.attribute<double>(".", "dt_first");
+    s.dtLast = f.attribute<double>(".", "dt_last");
+    s.boundaryPower = f.attribute<double>(".", "boundary_power");
+    s.boundaryWork = f.attribute<double>(".", "boundary_work");
+    s.cellSize = f.attribute<double>(".", "cell_size");
+    s.cellRadius = f.attribute<double>(".", "cell_radius");
+    s.counters.steps = static_cast<long>(f.attribute<std::int64_t>(".", "steps"));
+    s.counters.pairs = f.attribute<std::uint64_t>(".", "pairs");
+    s.counters.fallbacks = f.attribute<std::uint64_t>(".", "fallbacks");
+    s.counters.wallCrossings = f.attribute<std::uint64_t>(".", "wall_crossings");
+    s.cutCount = f.attribute<std::uint64_t>(".", "cut_count");
+
+    auto& P = s.particles;
+    P.nReal = f.attribute<std::uint64_t>("particles", "n_real");
+    std::size_t nState = 0;
+    bool first = true;
+    forEachParticleArray(P, [&](const std::string& name, auto& v, bool perReal) {
+      v = f.readArray<typename std::decay_t<decltype(v)>::value_type>("particles/" + name);
+      if (!perReal && first) nState = v.size(), first = false;
+      const std::size_t want = perReal ? P.nReal : nState;
+      if (v.size() != want || nState < P.nReal)
+        throw std::runtime_error(fmt::format("particles/{} has {} entries, expected {}", name, v.size(), want));
+    });
+    std::vector<bool> seen(P.nReal, false);
+    for (std::size_t i = 0; i < P.nReal; ++i) {
+      const auto id = P.id[i];
+      if (id < 0 || static_cast<std::size_t>(id) >= P.nReal || seen[static_cast<std::size_t>(id)])
+        throw std::runtime_error(fmt::format("particles/id: {} at {} is not a permutation of 0..{}", id, i, P.nReal - 1));
+      seen[static_cast<std::size_t>(id)] = true;
+    }
+
+    for (int k = 0; k < D; ++k) {
+      s.markerX[k] = f.readArray<double>(fmt::format("interface/x{}", k));
+      s.markerV[k] = f.readArray<double>(fmt::format("interface/v{}", k));
+      if (s.markerX[k].size() != s.markerX[0].size() || s.markerV[k].size() != s.markerX[0].size())
+        throw std::runtime_error("interface: the marker arrays differ in length");
+    }
+
+    const std::vector<double> pk = f.readArray<double>("envelope/p"), tk = f.readArray<double>("envelope/t");
+    if (pk.size() != P.nReal || tk.size() != P.nReal)
+      throw std::runtime_error(fmt::format("envelope: {} entries, expected {}", pk.size(), P.nReal));
+    s.envelope.resize(P.nReal);
+    for (std::size_t i = 0; i < P.nReal; ++i) s.envelope[i].p = pk[i], s.envelope[i].t = tk[i];
+    for (int k = 0; k < D; ++k) {
+      const std::vector<double> xk = f.readArray<double>(fmt::format("envelope/x{}", k));
+      if (xk.size() != P.nReal) throw std::runtime_error(fmt::format("envelope/x{}: {} entries", k, xk.size()));
+      for (std::size_t i = 0; i < P.nReal; ++i) s.envelope[i].x[k] = xk[i];
+    }
+
+    OutputProgress& o = c.output;
+    o.nextSnapshot = f.attribute<std::uint64_t>("output", "next_snapshot");
+    o.wallSeconds = f.attribute<double>("output", "wall_seconds");
+    o.restarts = static_cast<long>(f.attribute<std::int64_t>("output", "restarts"));
+    o.snapshotTimes = f.readArray<double>("output/snapshot_times");
+    o.appendedFiles = parseAppendedFiles(f.readString("output/appended_files"));
+    for (const std::string& name : f.members("output/accumulators"))
+      o.accumulators[name] = f.readArray<double>("output/accumulators/" + name);
+    return c;
+  } catch (const std::runtime_error& e) {
+    throw CheckpointError(file.string(), e.what());
+  } catch (const std::exception& e) {  // std::stoull, std::bad_alloc of a damaged length
+    throw CheckpointError(file.string(), std::string("damaged: ") + e.what());
+  }
+}
+
+template void writeCheckpoint<1>(const std::filesystem::path&, const Checkpoint<1>&);
+template void writeCheckpoint<2>(const std::filesystem::path&, const Checkpoint<2>&);
+template void writeCheckpoint<3>(const std::filesystem::path&, const Checkpoint<3>&);
+template Checkpoint<1> readCheckpoint<1>(const std::filesystem::path&);
+template Checkpoint<2> readCheckpoint<2>(const std::filesystem::path&);
+template Checkpoint<3> readCheckpoint<3>(const std::filesystem::path&);
+
+}  // namespace undex

@@ -1,0 +1,99 @@
+// Checkpoints: everything a run needs to continue bit for bit, in one HDF5 file.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sim/simulation.hpp"
+
+namespace undex {
+
+/// The layout of the file (docs/outputs.md § checkpoint.h5); bumped when it changes.
+inline constexpr std::int64_t kCheckpointFormat = 1;
+
+/// Where the outputs of a run stand: what run.cpp keeps besides the Simulation, so that a
+/// restarted run writes what the uninterrupted one would have.
+struct OutputProgress {
+  std::size_t nextSnapshot = 0;       ///< index into snapshotTimes(case) of the next snapshot
+  std::vector<double> snapshotTimes;  ///< times of the snapshots written (snapshots/index.csv)
+  double wallSeconds = 0.0;           ///< wall-clock time of the run so far, all sessions [s]
+  long restarts = 0;                  ///< restarts before this checkpoint's session
+  /// Files the run appends to (diagnostics/*.csv, relative to the output directory) and
+  /// their sizes [bytes]: a restart cuts them back to these, dropping any rows a killed
+  /// run wrote after the checkpoint.
+  std::vector<std::pair<std::string, std::uint64_t>> appendedFiles;
+  /// Running sums and extrema of the diagnostics writer, by name (its saveState()).
+  std::map<std::string, std::vector<double>> accumulators;
+};
+
+/// A checkpoint. What is saved, member by member of Simulation<D> (the rest is rebuilt
+/// from the case, deterministically, by the Simulation constructor that restore() follows):
+///
+///   case_            rebuilt: the case is saved as resolvedCaseToml text, read back
+///                    (readCaseText) to the same values
+///   t_               saved
+///   alpha_, eos_, explosives_, burnOf_, burnSpeed_, opt_, limits_, pressureFloor_
+///                    rebuilt from the case (pure functions of it; the C-J solve too)
+///   walls_           rebuilt: planes from the case; the pistons' position and velocity
+///                    depend only on t (position0 + ∫u dt from time0), set by setTime(t)
+///   piston_          rebuilt likewise: radius and velocity depend only on t
+///   layer_           saved: marker positions and velocities; its parameters come from
+///                    the case; its marker cell list is scratch, rebuilt by addForce()
+///   envelope_        saved: p, t, x per particle id
+///   cutCount_        rebuilt by the cut-out (a function of the case); saved and checked
+///   boundaryPower_   saved: the next step's trapezoid for boundaryWork_ starts from it
+///   boundaryWork_    saved
+///   P_               saved whole, in memory order (the order of every neighbour sum):
+///                    the state of the real particles and of the mirror particles the
+///                    last evaluate() made, and the derivatives of that evaluate() (a,
+///                    ρ̇, ė, ḣ start the next kick-drift; max|μ|, c and a set the next dt;
+///                    boundaryPower and fallback are outputs of it); nReal
+///   cells_           rebuilt from the saved P_ with the saved cell size and query
+///                    radius (the h it was built with is gone after the final kick)
+///   integrator_      not saved: its half-step values are written by kickDrift() and
+///                    read by finalKick() within one step
+///   counters_        saved: steps (the sortByCell cadence, every kSortInterval steps,
+///                    counts them), pairs, fallbacks, wallCrossings
+///   dtFirst_         saved (the collapse check compares with it); dtLast_ saved
+///
+/// And from run.cpp: OutputProgress above; the conservation sums at the start and the
+/// initial positions (envelope.csv) are rebuilt, from the Simulation as constructed before
+/// restore().
+template <int D>
+struct Checkpoint {
+  std::string undexVersion;  ///< the program that wrote it; a restart needs the same
+  std::string caseToml;      ///< resolvedCaseToml of the case
+  std::string caseSource;    ///< the case file's path as first given (summary.json case_file)
+  typename Simulation<D>::State state;
+  OutputProgress output;
+};
+
+/// What can be read without knowing the dimension.
+struct CheckpointInfo {
+  std::string undexVersion;
+  std::string caseToml;
+  std::string caseSource;
+  int dimension = 0;
+  double time = 0.0;
+  long steps = 0;
+};
+
+/// Reads the header and checks it: the file exists, is a checkpoint of this format and
+/// was written by this version of undex. Throws CheckpointError naming the file.
+CheckpointInfo readCheckpointInfo(const std::filesystem::path& file);
+
+/// Writes to `file`.tmp and renames it into place, so a killed run leaves the previous
+/// checkpoint whole. Throws CheckpointError.
+template <int D>
+void writeCheckpoint(const std::filesystem::path& file, const Checkpoint<D>& c);
+
+/// Reads and checks a whole checkpoint (header as readCheckpointInfo, dimension D, the
+/// arrays' lengths and ids consistent). Throws CheckpointError naming the file.
+template <int D>
+Checkpoint<D> readCheckpoint(const std::filesystem::path& file);
+
+}  // namespace undex

@@ -1,0 +1,173 @@
+// Gauges and line probes in DIR/diagnostics/ (docs/outputs.md): gauges.csv and
+// gauge_<name>.csv (time histories), gauge_summary.csv (at the end), probe_<name>.csv (at
+// every snapshot time).
+#pragma once
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "diagnostics/gauge_summary.hpp"
+#include "diagnostics/probes.hpp"
+#include "io/atomic_file.hpp"
+#include "io/case.hpp"
+#include "io/row_file.hpp"
+
+namespace undex {
+
+/// A gauge's name, position and the summary of its pressure history.
+struct GaugeResult {
+  std::string name;
+  std::vector<double> position;
+  GaugeSummary summary;
+};
+
+template <int D>
+class GaugeWriter {
+ public:
+  /// `resume`: a restarted run appends to the files of the run it continues (row_file.hpp).
+  GaugeWriter(std::filesystem::path dir, const CaseSpec& c, bool resume = false)
+      : dir_(std::move(dir)), axes_(axisNames(c.geometry.type)), gauges_(c.gauges), probes_(c.probes),
+        interval_(c.output.gaugeInterval), conditionLimit_(c.solver.mlsConditionLimit), pressure_(gauges_.size()) {
+    std::filesystem::create_directories(dir_);
+    std::string velocities;
+    for (const auto& a : axes_) velocities += ",v" + a;
+    if (!gauges_.empty()) {
+      std::string header = "time";
+      for (const auto& g : gauges_) header += "," + g.name;
+      openRowFile(all_, dir_ / "gauges.csv", header + "\n", resume);
+    }
+    for (const auto& g : gauges_)
+      openRowFile(single_.emplace_back(), dir_ / ("gauge_" + g.name + ".csv"), "time,p,rho" + velocities + "\n", resume);
+    for (const auto& pr : probes_) {
+      std::string header = "time,s";
+      for (const auto& a : axes_) header += "," + a;
+      openRowFile(probe_.emplace_back(), dir_ / ("probe_" + pr.name + ".csv"), header + ",p,rho" + velocities + "\n",
+                  resume);
+    }
+  }
+
+  /// After a step: a row in every gauge file, unless the last row is less than
+  /// output.gauge_interval ago.
+  void step(const Particles<D>& P, const CellList<D>& cells, double t) {
+    if (gauges_.empty() || (!times_.empty() && t - times_.back() < interval_ * (1.0 - 1e-9))) return;
+    times_.push_back(t);
+    all_ << fmt::format("{:.9g}", t);
+    for (std::size_t g = 0; g < gauges_.size(); ++g) {
+      const PointState<D> s = interpolateState(P, cells, toVec(gauges_[g].position), conditionLimit_);
+      pressure_[g].push_back(s.p);
+      all_ << fmt::format(",{:.6g}", s.p);
+      single_[g] << fmt::format("{:.9g},{:.6g},{:.9g}", t, s.p, s.rho);
+      for (int k = 0; k < D; ++k) single_[g] << fmt::format(",{:.9g}", s.v[k]);
+      single_[g] << "\n";
+    }
+    all_ << "\n";
+  }
+
+  /// At a snapshot time: the state at every point of every probe.
+  void snapshot(const Particles<D>& P, const CellList<D>& cells, double t) {
+    for (std::size_t k = 0; k < probes_.size(); ++k) {
+      const ProbeSpec& pr = probes_[k];
+      const Vec<D> a = toVec(pr.start), b = toVec(pr.end);
+      std::ofstream& out = probe_[k];
+      for (int i = 0; i < pr.points; ++i) {
+        const double f = static_cast<double>(i) / (pr.points - 1);
+        const Vec<D> x = a + f * (b - a);
+        const PointState<D> s = interpolateState(P, cells, x, conditionLimit_);
+        out << fmt::format("{:.9g},{:.9g}", t, f * norm(b - a));
+        for (int c = 0; c < D; ++c) out << fmt::format(",{:.9g}", x[c]);
+        out << fmt::format(",{:.6g},{:.9g}", s.p, s.rho);
+        for (int c = 0; c < D; ++c) out << fmt::format(",{:.9g}", s.v[c]);
+        out << "\n";
+      }
+      out.flush();
+    }
+    flush();
+  }
+
+  /// At the end: the summary of every gauge's pressure history, to gauge_summary.csv.
+  void finish() {
+    flush();
+    if (gauges_.empty()) return;
+    results_.clear();
+    AtomicFile f(dir_ / "gauge_summary.csv");
+    auto& out = f.stream();
+    out << "name";
+    for (const auto& a : axes_) out << "," << a;
+    out << ",p_ambient,p_peak,t_peak,t_arrival,impulse\n";
+    for (std::size_t g = 0; g < gauges_.size(); ++g) {
+      const GaugeSummary s = summarizeGauge(times_, pressure_[g]);
+      results_.push_back({gauges_[g].name, gauges_[g].position, s});
+      out << gauges_[g].name;
+      for (const double x : gauges_[g].position) out << fmt::format(",{:.9g}", x);
+      out << fmt::format(",{:.6g},{:.6g},{:.9g},{:.9g},{:.6g}\n", s.ambient, s.peak, s.peakTime, s.arrivalTime,
+                         s.impulse);
+    }
+    f.commit();
+  }
+
+  /// The gauges' summaries, after finish().
+  const std::vector<GaugeResult>& summaries() const { return results_; }
+
+  void flush() {
+    if (all_.is_open()) all_.flush();
+    for (auto& out : single_) out.flush();
+    for (auto& out : probe_) out.flush();
+  }
+  /// The files rows are appended to.
+  std::vector<std::filesystem::path> rowFiles() const {
+    std::vector<std::filesystem::path> files;
+    if (!gauges_.empty()) files.push_back(dir_ / "gauges.csv");
+    for (const auto& g : gauges_) files.push_back(dir_ / ("gauge_" + g.name + ".csv"));
+    for (const auto& pr : probes_) files.push_back(dir_ / ("probe_" + pr.name + ".csv"));
+    return files;
+  }
+  /// The histories the summaries are computed from, for a checkpoint: gauge_times and
+  /// gauge_pressure_<k> (k = the gauge's index).
+  std::map<std::string, std::vector<double>> saveState() const {
+    std::map<std::string, std::vector<double>> s;
+    if (gauges_.empty()) return s;
+    s["gauge_times"] = times_;
+    for (std::size_t g = 0; g < gauges_.size(); ++g) s[fmt::format("gauge_pressure_{}", g)] = pressure_[g];
+    return s;
+  }
+  void restoreState(const std::map<std::string, std::vector<double>>& s) {
+    if (gauges_.empty()) return;
+    auto get = [&](const std::string& name) -> const std::vector<double>& {
+      const auto it = s.find(name);
+      if (it == s.end()) throw std::invalid_argument("the gauge history " + name + " is missing");
+      return it->second;
+    };
+    times_ = get("gauge_times");
+    for (std::size_t g = 0; g < gauges_.size(); ++g) {
+      pressure_[g] = get(fmt::format("gauge_pressure_{}", g));
+      if (pressure_[g].size() != times_.size())
+        throw std::invalid_argument(fmt::format("gauge_pressure_{} has {} entries, gauge_times {}", g,
+                                                pressure_[g].size(), times_.size()));
+    }
+  }
+
+ private:
+  static Vec<D> toVec(const std::vector<double>& x) {
+    Vec<D> v;
+    for (int k = 0; k < D; ++k) v[k] = x[k];
+    return v;
+  }
+  std::filesystem::path dir_;
+  std::vector<std::string> axes_;
+  std::vector<GaugeSpec> gauges_;
+  std::vector<ProbeSpec> probes_;
+  double interval_, conditionLimit_;
+  std::ofstream all_;
+  std::vector<std::ofstream> single_, probe_;  ///< per gauge, per probe
+  std::vector<double> times_;                  ///< of the gauge rows
+  std::vector<std::vector<double>> pressure_;  ///< per gauge, one per row
+  std::vector<GaugeResult> results_;
+};
+
+}  // namespace undex

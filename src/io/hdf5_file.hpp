@@ -1,0 +1,270 @@
+// A small RAII layer over the HDF5 C API: one file, groups, 1-D datasets, scalar attributes.
+#pragma once
+
+#include <hdf5.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace undex {
+
+/// An HDF5 identifier closed by its own H5?close when it goes out of scope.
+class Hdf5Id {
+ public:
+  using Closer = herr_t (*)(hid_t);
+  Hdf5Id() = default;
+  /// Takes ownership of `id`; a negative id (the C API's failure) throws `what`.
+  Hdf5Id(hid_t id, Closer close, const std::string& what) : id_(id), close_(close) {
+    if (id_ < 0) throw std::runtime_error(what);
+  }
+  Hdf5Id(const Hdf5Id&) = delete;
+  Hdf5Id& operator=(const Hdf5Id&) = delete;
+  Hdf5Id(Hdf5Id&& o) noexcept : id_(std::exchange(o.id_, -1)), close_(o.close_) {}
+  Hdf5Id& operator=(Hdf5Id&& o) noexcept {
+    if (this != &o) {
+      reset();
+      id_ = std::exchange(o.id_, -1);
+      close_ = o.close_;
+    }
+    return *this;
+  }
+  ~Hdf5Id() { reset(); }
+  hid_t get() const { return id_; }
+  /// Gives up ownership (the caller closes it).
+  hid_t release() { return std::exchange(id_, -1); }
+
+ private:
+  void reset() {
+    if (id_ >= 0 && close_) close_(id_);
+    id_ = -1;
+  }
+  hid_t id_ = -1;
+  Closer close_ = nullptr;
+};
+
+/// The HDF5 memory type of T (the types the checkpoints use).
+template <class T>
+hid_t hdf5Type() {
+  if constexpr (std::is_same_v<T, double>) return H5T_NATIVE_DOUBLE;
+  else if constexpr (std::is_same_v<T, std::int32_t>) return H5T_NATIVE_INT32;
+  else if constexpr (std::is_same_v<T, std::int64_t>) return H5T_NATIVE_INT64;
+  else if constexpr (std::is_same_v<T, std::uint8_t>) return H5T_NATIVE_UINT8;
+  else if constexpr (std::is_same_v<T, std::uint64_t>) return H5T_NATIVE_UINT64;
+  else static_assert(sizeof(T) == 0, "no HDF5 type for T");
+}
+
+/// One HDF5 file, opened for writing (created, truncated) or for reading. Objects are
+/// named by paths from the root ("particles/x0"); "." is the root group. Failures throw
+/// std::runtime_error naming the object; HDF5's own error printing is off meanwhile.
+class Hdf5File {
+ public:
+  static Hdf5File create(const std::filesystem::path& file) {
+    Hdf5File f;
+    f.file_ = Hdf5Id(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, "cannot create the file");
+    return f;
+  }
+  static Hdf5File openReadOnly(const std::filesystem::path& file) {
+    Hdf5File f;
+    if (H5Fis_hdf5(file.c_str()) <= 0) throw std::runtime_error("not an HDF5 file");
+    f.file_ = Hdf5Id(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose,
+                     "cannot open it as HDF5 (truncated or damaged)");
+    return f;
+  }
+
+  /// Flush and close (also done by the destructor, which cannot report a failure).
+  void close() {
+    if (H5Fclose(file_.release()) < 0) throw std::runtime_error("cannot close the file (disk full?)");
+  }
+
+  void createGroup(const std::string& path) {
+    Hdf5Id(H5Gcreate2(file_.get(), path.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+           "cannot create group '" + path + "'");
+  }
+
+  /// Whether a group or dataset of this path exists (every step of the path is checked).
+  bool exists(const std::string& path) const {
+    std::size_t from = 0;
+    while (true) {
+      const std::size_t slash = path.find('/', from);
+      const std::string prefix = path.substr(0, slash);
+      if (H5Lexists(file_.get(), prefix.c_str(), H5P_DEFAULT) <= 0) return false;
+      if (slash == std::string::npos) return true;
+      from = slash + 1;
+    }
+  }
+
+  /// The names of the links in a group, in name order.
+  std::vector<std::string> members(const std::string& group) const {
+    if (!exists(group)) throw std::runtime_error("group '" + group + "' is missing");
+    std::vector<std::string> names;
+    const H5L_iterate_t collect = [](hid_t, const char* name, const H5L_info_t*, void* out) -> herr_t {
+      static_cast<std::vector<std::string>*>(out)->emplace_back(name);
+      return 0;
+    };
+    hsize_t index = 0;
+    if (H5Literate_by_name(file_.get(), group.c_str(), H5_INDEX_NAME, H5_ITER_INC, &index, collect, &names,
+                           H5P_DEFAULT) < 0)
+      throw std::runtime_error("cannot list group '" + group + "'");
+    return names;
+  }
+
+  /// A 1-D dataset, Fletcher-32 checksummed (a damaged one fails to read).
+  template <class T>
+  void writeArray(const std::string& path, std::span<const T> values) {
+    const hsize_t n = values.size();
+    const Hdf5Id space(H5Screate_simple(1, &n, nullptr), H5Sclose, "cannot make a dataspace for '" + path + "'");
+    const Hdf5Id dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "cannot make a property list for '" + path + "'");
+    if (n > 0) {
+      const hsize_t chunk = std::min<hsize_t>(n, hsize_t{1} << 20);
+      if (H5Pset_chunk(dcpl.get(), 1, &chunk) < 0 || H5Pset_fletcher32(dcpl.get()) < 0)
+        throw std::runtime_error("cannot set the checksum of '" + path + "'");
+    }
+    const Hdf5Id ds(H5Dcreate2(file_.get(), path.c_str(), hdf5Type<T>(), space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+                    H5Dclose, "cannot create dataset '" + path + "'");
+    if (n > 0 && H5Dwrite(ds.get(), hdf5Type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
+      throw std::runtime_error("cannot write dataset '" + path + "'");
+  }
+  template <class T>
+  void writeArray(const std::string& path, const std::vector<T>& values) {
+    writeArray(path, std::span<const T>(values));
+  }
+
+  /// A 1-D dataset of exactly type T (no conversion).
+  template <class T>
+  std::vector<T> readArray(const std::string& path) const {
+    const Hdf5Id ds = openDataset(path);
+    checkType(Hdf5Id(H5Dget_type(ds.get()), H5Tclose, "cannot read the type of '" + path + "'"), hdf5Type<T>(),
+              "dataset '" + path + "'");
+    const Hdf5Id space(H5Dget_space(ds.get()), H5Sclose, "cannot read the shape of '" + path + "'");
+    hsize_t n = 0;
+    if (H5Sget_simple_extent_ndims(space.get()) != 1 || H5Sget_simple_extent_dims(space.get(), &n, nullptr) != 1)
+      throw std::runtime_error("dataset '" + path + "' is not one-dimensional");
+    std::vector<T> values(n);
+    if (n > 0 && H5Dread(ds.get(), hdf5Type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
+      throw std::runtime_error("cannot read dataset '" + path + "' (damaged: its checksum fails)");
+    return values;
+  }
+
+  /// A scalar string dataset (for long text; attributes are limited to 64 KiB).
+  void writeString(const std::string& path, const std::string& text) {
+    const Hdf5Id type = stringType(text.size());
+    const Hdf5Id space(H5Screate(H5S_SCALAR), H5Sclose, "cannot make a dataspace for '" + path + "'");
+    const Hdf5Id ds(H5Dcreate2(file_.get(), path.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                    H5Dclose, "cannot create dataset '" + path + "'");
+    if (H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, paddedText(text).data()) < 0)
+      throw std::runtime_error("cannot write dataset '" + path + "'");
+  }
+  std::string readString(const std::string& path) const {
+    const Hdf5Id ds = openDataset(path);
+    const Hdf5Id type(H5Dget_type(ds.get()), H5Tclose, "cannot read the type of '" + path + "'");
+    std::vector<char> buf = stringBuffer(type, "dataset '" + path + "'");
+    if (H5Dread(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) < 0)
+      throw std::runtime_error("cannot read dataset '" + path + "'");
+    return unpad(buf);
+  }
+
+  /// Attribute `name` of the group or dataset `object`.
+  template <class T>
+  void setAttribute(const std::string& object, const std::string& name, T value) {
+    const Hdf5Id space(H5Screate(H5S_SCALAR), H5Sclose, "cannot make a dataspace");
+    const Hdf5Id a(H5Acreate_by_name(file_.get(), object.c_str(), name.c_str(), hdf5Type<T>(), space.get(), H5P_DEFAULT,
+                                     H5P_DEFAULT, H5P_DEFAULT),
+                   H5Aclose, "cannot create attribute '" + name + "' of '" + object + "'");
+    if (H5Awrite(a.get(), hdf5Type<T>(), &value) < 0)
+      throw std::runtime_error("cannot write attribute '" + name + "' of '" + object + "'");
+  }
+  void setAttribute(const std::string& object, const std::string& name, const std::string& text) {
+    const Hdf5Id type = stringType(text.size());
+    const Hdf5Id space(H5Screate(H5S_SCALAR), H5Sclose, "cannot make a dataspace");
+    const Hdf5Id a(H5Acreate_by_name(file_.get(), object.c_str(), name.c_str(), type.get(), space.get(), H5P_DEFAULT,
+                                     H5P_DEFAULT, H5P_DEFAULT),
+                   H5Aclose, "cannot create attribute '" + name + "' of '" + object + "'");
+    if (H5Awrite(a.get(), type.get(), paddedText(text).data()) < 0)
+      throw std::runtime_error("cannot write attribute '" + name + "' of '" + object + "'");
+  }
+
+  template <class T>
+  T attribute(const std::string& object, const std::string& name) const {
+    const Hdf5Id a = openAttribute(object, name);
+    checkType(Hdf5Id(H5Aget_type(a.get()), H5Tclose, "cannot read the type of attribute '" + name + "'"), hdf5Type<T>(),
+              "attribute '" + name + "' of '" + object + "'");
+    T value{};
+    if (H5Aread(a.get(), hdf5Type<T>(), &value) < 0)
+      throw std::runtime_error("cannot read attribute '" + name + "' of '" + object + "'");
+    return value;
+  }
+  std::string stringAttribute(const std::string& object, const std::string& name) const {
+    const Hdf5Id a = openAttribute(object, name);
+    const Hdf5Id type(H5Aget_type(a.get()), H5Tclose, "cannot read the type of attribute '" + name + "'");
+    std::vector<char> buf = stringBuffer(type, "attribute '" + name + "' of '" + object + "'");
+    if (H5Aread(a.get(), type.get(), buf.data()) < 0)
+      throw std::runtime_error("cannot read attribute '" + name + "' of '" + object + "'");
+    return unpad(buf);
+  }
+
+ private:
+  /// Silences HDF5's printing of its error stack for the life of the file: failures are
+  /// reported by the exceptions instead.
+  class QuietErrors {
+   public:
+    QuietErrors() {
+      H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
+      H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    }
+    QuietErrors(const QuietErrors&) = delete;
+    QuietErrors& operator=(const QuietErrors&) = delete;
+    ~QuietErrors() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
+
+   private:
+    H5E_auto2_t func_ = nullptr;
+    void* data_ = nullptr;
+  };
+
+  Hdf5File() : quiet_(std::make_unique<QuietErrors>()) {}
+
+  Hdf5Id openDataset(const std::string& path) const {
+    if (!exists(path)) throw std::runtime_error("dataset '" + path + "' is missing");
+    return Hdf5Id(H5Dopen2(file_.get(), path.c_str(), H5P_DEFAULT), H5Dclose, "cannot open dataset '" + path + "'");
+  }
+  Hdf5Id openAttribute(const std::string& object, const std::string& name) const {
+    if (object != "." && !exists(object)) throw std::runtime_error("'" + object + "' is missing");
+    if (H5Aexists_by_name(file_.get(), object.c_str(), name.c_str(), H5P_DEFAULT) <= 0)
+      throw std::runtime_error("attribute '" + name + "' of '" + object + "' is missing");
+    return Hdf5Id(H5Aopen_by_name(file_.get(), object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                  "cannot open attribute '" + name + "' of '" + object + "'");
+  }
+  static void checkType(const Hdf5Id& fileType, hid_t memType, const std::string& what) {
+    const Hdf5Id native(H5Tget_native_type(fileType.get(), H5T_DIR_DEFAULT), H5Tclose, "cannot read the type of " + what);
+    if (H5Tequal(native.get(), memType) <= 0) throw std::runtime_error(what + " has another type than expected");
+  }
+  /// Fixed-length, NUL-padded; at least one byte (HDF5 has no empty fixed-length string).
+  static Hdf5Id stringType(std::size_t length) {
+    Hdf5Id t(H5Tcopy(H5T_C_S1), H5Tclose, "cannot make a string type");
+    if (H5Tset_size(t.get(), std::max<std::size_t>(length, 1)) < 0 || H5Tset_strpad(t.get(), H5T_STR_NULLPAD) < 0)
+      throw std::runtime_error("cannot make a string type");
+    return t;
+  }
+  static std::string paddedText(const std::string& text) { return text.empty() ? std::string(1, '\0') : text; }
+  static std::vector<char> stringBuffer(const Hdf5Id& type, const std::string& what) {
+    if (H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) > 0)
+      throw std::runtime_error(what + " is not a fixed-length string");
+    return std::vector<char>(H5Tget_size(type.get()));
+  }
+  static std::string unpad(const std::vector<char>& buf) {
+    std::string s(buf.begin(), buf.end());
+    return s.substr(0, s.find('\0'));
+  }
+
+  std::unique_ptr<QuietErrors> quiet_;  // first: alive while the handles below close
+  Hdf5Id file_;
+};
+
+}  // namespace undex

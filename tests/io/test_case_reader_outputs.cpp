@@ -1,0 +1,248 @@
+// The case-file keys of the outputs: [output] formats, revolve_segments, gauge_interval,
+// and the line probes [[probes]] (docs/case-file.md). Errors name the key, line and reason.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+#include "io/case.hpp"
+
+namespace undex {
+namespace {
+
+// A block of water in (r, z) with a gauge and two probes.
+const std::string kRz = R"(name = "rz"
+[geometry]
+type = "axisymmetric"
+min = [0.0, -0.01]
+max = [0.02, 0.03]
+[time]
+end = 1e-6
+[output]
+interval = 5e-7
+formats = ["vtu", "csv"]
+revolve_segments = 24
+gauge_interval = 1e-8
+[particles]
+dx = 0.001
+[materials.water]
+eos = "mie-gruneisen"
+[[regions]]
+material = "water"
+min = [0.0, -0.01]
+max = [0.02, 0.03]
+density = 1000.0
+pressure = 101325.0
+[[gauges]]
+name = "g1"
+position = [0.01, 0.0]
+[[probes]]
+name = "radial"
+start = [0.0, 0.01]
+end = [0.02, 0.01]
+points = 21
+[[probes]]
+start = [0.005, -0.01]
+end = [0.005, 0.03]
+points = 41
+)";
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto pos = text.find(from);
+  EXPECT_NE(pos, std::string::npos) << "fixture does not contain: " << from;
+  if (pos != std::string::npos) text.replace(pos, from.size(), to);
+  return text;
+}
+
+int lineAt(const std::string& text, const std::string& needle, std::size_t from = 0) {
+  const auto pos = text.find(needle, from);
+  EXPECT_NE(pos, std::string::npos) << "text does not contain: " << needle;
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
+}
+
+CaseError errorOf(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  try {
+    readCaseText(text, "rz.toml", overrides);
+  } catch (const CaseError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "expected a CaseError";
+  return CaseError("", -1, "", "");
+}
+
+TEST(CaseReaderOutputs, ReadsFormatsRevolveGaugeIntervalAndProbesAndRoundTrips) {
+  const CaseSpec c = readCaseText(kRz, "rz.toml");
+  EXPECT_TRUE(c.output.csv);
+  EXPECT_TRUE(c.output.vtu);
+  EXPECT_EQ(c.output.revolveSegments, 24);
+  EXPECT_EQ(c.output.gaugeInterval, 1e-8);
+  ASSERT_EQ(c.probes.size(), 2u);
+  EXPECT_EQ(c.probes[0].name, "radial");
+  EXPECT_EQ(c.probes[0].start, (std::vector<double>{0.0, 0.01}));
+  EXPECT_EQ(c.probes[0].end, (std::vector<double>{0.02, 0.01}));
+  EXPECT_EQ(c.probes[0].points, 21);
+  EXPECT_EQ(c.probes[1].name, "probe1");  // default: probe<index>
+  EXPECT_EQ(c.probes[1].points, 41);
+
+  const CaseSpec b = readCaseText(resolvedCaseToml(c), "resolved.toml");
+  EXPECT_EQ(b.output.csv, c.output.csv);
+  EXPECT_EQ(b.output.vtu, c.output.vtu);
+  EXPECT_EQ(b.output.revolveSegments, 24);
+  EXPECT_EQ(b.output.gaugeInterval, 1e-8);
+  ASSERT_EQ(b.probes.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(b.probes[k].name, c.probes[k].name);
+    EXPECT_EQ(b.probes[k].start, c.probes[k].start);
+    EXPECT_EQ(b.probes[k].end, c.probes[k].end);
+    EXPECT_EQ(b.probes[k].points, c.probes[k].points);
+  }
+
+  // Defaults: both formats, no revolved output, a gauge row every step, no probes.
+  const std::string plain = replaced(replaced(kRz, "formats = [\"vtu\", \"csv\"]\nrevolve_segments = 24\n", ""),
+                                     "gauge_interval = 1e-8\n", "");
+  const CaseSpec d = readCaseText(plain.substr(0, plain.find("[[probes]]")), "rz.toml");
+  EXPECT_TRUE(d.output.csv);
+  EXPECT_TRUE(d.output.vtu);
+  EXPECT_EQ(d.output.revolveSegments, 0);
+  EXPECT_EQ(d.output.gaugeInterval, 0.0);
+  EXPECT_TRUE(d.probes.empty());
+  const std::string resolved = resolvedCaseToml(d);
+  EXPECT_NE(resolved.find("revolve_segments = 0"), std::string::npos) << resolved;
+  EXPECT_EQ(resolved.find("[[probes]]"), std::string::npos) << resolved;
+
+  // One format, or none (no snapshots at all); and from --set.
+  const CaseSpec v = readCaseText(replaced(kRz, "[\"vtu\", \"csv\"]", "[\"vtu\"]"), "rz.toml");
+  EXPECT_FALSE(v.output.csv);
+  EXPECT_TRUE(v.output.vtu);
+  const CaseSpec none = readCaseText(kRz, "rz.toml", {"output.formats=[]", "output.revolve_segments=0"});
+  EXPECT_FALSE(none.output.csv);
+  EXPECT_FALSE(none.output.vtu);
+  EXPECT_EQ(readCaseText(kRz, "rz.toml", {"output.revolve_segments=16"}).output.revolveSegments, 16);
+}
+
+TEST(CaseReaderOutputs, FormatsMustBeKnownDistinctStrings) {
+  const std::string vtk = replaced(kRz, "[\"vtu\", \"csv\"]", "[\"vtk\", \"csv\"]");
+  const CaseError e = errorOf(vtk);
+  EXPECT_EQ(e.source(), "rz.toml");
+  EXPECT_EQ(e.key(), "output.formats[0]");
+  EXPECT_EQ(e.line(), lineAt(vtk, "formats ="));
+  EXPECT_EQ(std::string(e.what()),
+            "rz.toml:10: key 'output.formats[0]': unknown value 'vtk' (allowed: csv, vtu) (did you mean 'vtu'?)");
+  const CaseError hdf = errorOf(replaced(kRz, "[\"vtu\", \"csv\"]", "[\"csv\", \"hdf5\"]"));
+  EXPECT_EQ(hdf.key(), "output.formats[1]");
+  EXPECT_EQ(hdf.reason(), "unknown value 'hdf5' (allowed: csv, vtu)");
+
+  const CaseError str = errorOf(replaced(kRz, "[\"vtu\", \"csv\"]", "\"vtu\""));
+  EXPECT_EQ(str.key(), "output.formats");
+  EXPECT_EQ(str.reason(), "expected an array of strings (allowed: csv, vtu), got a string 'vtu'");
+  const CaseError num = errorOf(replaced(kRz, "[\"vtu\", \"csv\"]", "[\"vtu\", 1]"));
+  EXPECT_EQ(num.key(), "output.formats[1]");
+  EXPECT_EQ(num.reason(), "expected a string (allowed: csv, vtu), got an integer 1");
+  const CaseError twice = errorOf(replaced(kRz, "[\"vtu\", \"csv\"]", "[\"vtu\", \"vtu\"]"));
+  EXPECT_EQ(twice.key(), "output.formats[1]");
+  EXPECT_EQ(twice.reason(), "'vtu' is listed twice");
+
+  const CaseError set = errorOf(kRz, {"output.formats=[\"csv\", \"vtk\"]"});
+  EXPECT_EQ(set.source(), "--set");
+  EXPECT_EQ(set.key(), "output.formats[1]");
+  EXPECT_NE(std::string(set.what()).find("(from --set output.formats=[\"csv\", \"vtk\"])"), std::string::npos)
+      << set.what();
+}
+
+TEST(CaseReaderOutputs, RevolveSegmentsNeedsAxisymmetricGeometryAndVtu) {
+  const CaseError range = errorOf(replaced(kRz, "revolve_segments = 24", "revolve_segments = -1"));
+  EXPECT_EQ(range.key(), "output.revolve_segments");
+  EXPECT_EQ(range.reason(), "must be in [0, 360], got -1");
+  EXPECT_EQ(errorOf(replaced(kRz, "revolve_segments = 24", "revolve_segments = 2.5")).reason(),
+            "expected an integer, got a floating-point number 2.5");
+
+  const std::string csvOnly = replaced(kRz, "[\"vtu\", \"csv\"]", "[\"csv\"]");
+  const CaseError csv = errorOf(csvOnly);
+  EXPECT_EQ(csv.key(), "output.revolve_segments");
+  EXPECT_EQ(csv.line(), lineAt(csvOnly, "revolve_segments"));
+  EXPECT_EQ(csv.reason(), "revolved snapshots are VTU files: output.formats must list \"vtu\"");
+
+  // A 2D Cartesian block: the same keys, but nothing to revolve about.
+  std::string planar = replaced(kRz, "type = \"axisymmetric\"", "type = \"cartesian-2d\"");
+  planar = planar.substr(0, planar.find("[[gauges]]"));
+  const CaseError cart = errorOf(planar);
+  EXPECT_EQ(cart.key(), "output.revolve_segments");
+  EXPECT_EQ(cart.line(), lineAt(planar, "revolve_segments"));
+  EXPECT_EQ(cart.reason(), "revolved snapshots are for axisymmetric geometry only, got cartesian-2d (set it to 0 or "
+                           "leave it out)");
+  EXPECT_EQ(readCaseText(replaced(planar, "revolve_segments = 24", "revolve_segments = 0"), "p.toml")
+                .output.revolveSegments,
+            0);
+
+  const CaseError interval = errorOf(replaced(kRz, "gauge_interval = 1e-8", "gauge_interval = -1e-8"));
+  EXPECT_EQ(interval.key(), "output.gauge_interval");
+  EXPECT_EQ(interval.reason(), "must be at least 0, got -1e-08");
+}
+
+TEST(CaseReaderOutputs, ProbeErrorsNameTheKey) {
+  // The point count.
+  const std::string one = replaced(kRz, "points = 21", "points = 1");
+  const CaseError p1 = errorOf(one);
+  EXPECT_EQ(p1.key(), "probes[0].points");
+  EXPECT_EQ(p1.line(), lineAt(one, "points = 1"));
+  EXPECT_EQ(p1.reason(), "must be in [2, 10000], got 1");
+  EXPECT_EQ(errorOf(replaced(kRz, "points = 21", "points = 20.5")).reason(),
+            "expected an integer, got a floating-point number 20.5");
+  const std::string missing = replaced(kRz, "points = 21\n", "");
+  const CaseError m = errorOf(missing);
+  EXPECT_EQ(m.key(), "probes[0].points");
+  EXPECT_EQ(m.reason(), "missing required key in [probes[0]]");
+  EXPECT_EQ(m.line(), lineAt(missing, "[[probes]]"));  // the table's line
+
+  // Points outside the domain, per axis.
+  const std::string outR = replaced(kRz, "start = [0.0, 0.01]", "start = [0.03, 0.01]");
+  const CaseError r = errorOf(outR);
+  EXPECT_EQ(r.key(), "probes[0].start[0]");
+  EXPECT_EQ(r.line(), lineAt(outR, "start = [0.03"));
+  EXPECT_EQ(r.reason(), "must lie within the domain along r, [0, 0.02] (geometry.min, geometry.max), got 0.03");
+  const CaseError z = errorOf(replaced(kRz, "end = [0.005, 0.03]", "end = [0.005, 0.031]"));
+  EXPECT_EQ(z.key(), "probes[1].end[1]");
+  EXPECT_EQ(z.reason(), "must lie within the domain along z, [-0.01, 0.03] (geometry.min, geometry.max), got 0.031");
+
+  // The wrong number of coordinates.
+  const CaseError dim = errorOf(replaced(kRz, "start = [0.0, 0.01]", "start = [0.01]"));
+  EXPECT_EQ(dim.key(), "probes[0].start");
+  EXPECT_EQ(dim.reason(), "expected 2 numbers (one per axis r, z), got 1");
+  const CaseError dim3 = errorOf(replaced(kRz, "end = [0.02, 0.01]", "end = [0.02, 0.01, 0.0]"));
+  EXPECT_EQ(dim3.key(), "probes[0].end");
+  EXPECT_EQ(dim3.reason(), "expected 2 numbers (one per axis r, z), got 3");
+  EXPECT_EQ(errorOf(replaced(kRz, "end = [0.02, 0.01]\n", "")).reason(), "missing required key in [probes[0]]");
+
+  // A line, uniquely and safely named, with known keys.
+  const CaseError same = errorOf(replaced(kRz, "end = [0.02, 0.01]", "end = [0.0, 0.01]"));
+  EXPECT_EQ(same.key(), "probes[0].end");
+  EXPECT_EQ(same.reason(), "must differ from start (a probe is a line)");
+  const CaseError dup = errorOf(replaced(kRz, "name = \"radial\"", "name = \"probe1\""));
+  EXPECT_EQ(dup.key(), "probes[1].name");
+  EXPECT_EQ(dup.reason(), "a probe of this name exists already");
+  const CaseError slash = errorOf(replaced(kRz, "name = \"radial\"", "name = \"a/b\""));
+  EXPECT_EQ(slash.key(), "probes[0].name");
+  EXPECT_EQ(slash.reason(),
+            "must be letters, digits, '_', '-' and '.' (not first): it names the file probe_a/b.csv, got 'a/b'");
+  const CaseError typo = errorOf(replaced(kRz, "points = 21", "point = 21"));
+  EXPECT_EQ(typo.key(), "probes[0].point");
+  EXPECT_NE(std::string(typo.what()).find("did you mean 'points'?"), std::string::npos) << typo.what();
+  const std::string noProbes = kRz.substr(0, kRz.find("[[probes]]"));
+  const CaseError table = errorOf(replaced(noProbes, "name = \"rz\"\n", "name = \"rz\"\nprobes = 3\n"));
+  EXPECT_EQ(table.key(), "probes");
+  EXPECT_EQ(table.reason(), "expected an array of tables ([[probes]]), got an integer 3");
+
+  // Gauge names become file names too; gauge_summary.csv is taken.
+  const CaseError gauge = errorOf(replaced(kRz, "name = \"g1\"", "name = \"g 1\""));
+  EXPECT_EQ(gauge.key(), "gauges[0].name");
+  EXPECT_EQ(gauge.reason(),
+            "must be letters, digits, '_', '-' and '.' (not first): it names the file gauge_g 1.csv, got 'g 1'");
+  const CaseError summary = errorOf(replaced(kRz, "name = \"g1\"", "name = \"summary\""));
+  EXPECT_EQ(summary.key(), "gauges[0].name");
+  EXPECT_EQ(summary.reason(), "'summary' is taken: gauge_summary.csv is the summary of all gauges");
+}
+
+}  // namespace
+}  // namespace undex

@@ -1,0 +1,174 @@
+// Checkpoint files (src/io/checkpoint.hpp): a mid-run state of the coarse SEP charge —
+// burning explosive, interface markers, envelope — written and read back bit for bit, put
+// back into a Simulation, and every way a checkpoint can be unusable named in the error.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+#include "core/error.hpp"
+#include "core/version.hpp"
+#include "io/checkpoint.hpp"
+#include "sim/run.hpp"
+#include "support/run_case.hpp"
+#include "support/same_state.hpp"
+
+namespace undex {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::expectSameBits;
+using testing::expectSameState;
+
+/// A fresh directory for one test, removed after.
+struct TempDir {
+  fs::path path;
+  explicit TempDir(const std::string& name)
+      : path(fs::temp_directory_path() / fmt::format("undex_{}_{}", name, getpid())) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+CaseSpec sepCase() {
+  return testing::loadCase("sep_cylinder.toml", {"particles.dx=1e-3", "time.end=1e-6"});
+}
+
+/// The SEP charge 25 steps in (the detonation has started; the markers have moved).
+Checkpoint<2> midRunCheckpoint(const CaseSpec& c) {
+  Simulation<2> sim(c);
+  for (int k = 0; k < 25; ++k) sim.step(c.time.end);
+  Checkpoint<2> ck{kVersion, resolvedCaseToml(c), c.source, sim.state(), {}};
+  ck.output.nextSnapshot = 3;
+  ck.output.snapshotTimes = {0.0, 2e-7, 4e-7};
+  ck.output.wallSeconds = 12.5;
+  ck.output.restarts = 2;
+  ck.output.appendedFiles = {{"diagnostics/front.csv", 1234}, {"diagnostics/gauge_r10 z125.csv", 0}};
+  ck.output.accumulators = {{"gauge_times", {1e-8, 2e-8}}, {"gauge_pressure_0", {1e5, 2e5}}, {"empty", {}}};
+  return ck;
+}
+
+TEST(Checkpoint, RoundTripIsBitwiseAndAtomic) {
+  const TempDir dir("checkpoint_roundtrip");
+  const CaseSpec c = sepCase();
+  const Checkpoint<2> ck = midRunCheckpoint(c);
+  ASSERT_GT(ck.state.particles.size(), ck.state.particles.nReal) << "the fixture should have mirror particles";
+  ASSERT_GT(ck.state.markerX[0].size(), 0u) << "the fixture should have interface markers";
+  bool burning = false;
+  for (std::size_t i = 0; i < ck.state.particles.nReal; ++i) burning = burning || ck.state.particles.burn[i] < 1.0;
+  ASSERT_TRUE(burning);
+
+  const fs::path file = dir.path / "checkpoint.h5";
+  writeCheckpoint(file, ck);
+  EXPECT_TRUE(fs::exists(file));
+  EXPECT_FALSE(fs::exists(file.string() + ".tmp"));
+  const Checkpoint<2> back = readCheckpoint<2>(file);
+  expectSameState<2>(ck.state, back.state);
+  EXPECT_EQ(back.undexVersion, kVersion);
+  EXPECT_EQ(back.caseToml, ck.caseToml);
+  EXPECT_EQ(back.caseSource, c.source);
+  EXPECT_EQ(back.output.nextSnapshot, 3u);
+  expectSameBits(back.output.snapshotTimes, ck.output.snapshotTimes, "snapshot times");
+  expectSameBits(back.output.wallSeconds, 12.5, "wall seconds");
+  EXPECT_EQ(back.output.restarts, 2);
+  EXPECT_EQ(back.output.appendedFiles, ck.output.appendedFiles);
+  EXPECT_EQ(back.output.accumulators, ck.output.accumulators);
+
+  const CheckpointInfo info = readCheckpointInfo(file);
+  EXPECT_EQ(info.dimension, 2);
+  EXPECT_EQ(info.steps, 25);
+  EXPECT_EQ(info.time, ck.state.t);
+
+  // A second write replaces the first whole.
+  Checkpoint<2> later = ck;
+  later.output.restarts = 3;
+  writeCheckpoint(file, later);
+  EXPECT_EQ(readCheckpoint<2>(file).output.restarts, 3);
+}
+
+TEST(Checkpoint, RestoreIntoTheCaseReadBackGivesTheSameState) {
+  const TempDir dir("checkpoint_restore");
+  const CaseSpec c = sepCase();
+  const Checkpoint<2> ck = midRunCheckpoint(c);
+  const fs::path file = dir.path / "checkpoint.h5";
+  writeCheckpoint(file, ck);
+
+  const CaseSpec rc = checkpointCase(file);
+  EXPECT_EQ(rc.source, c.source);
+  EXPECT_EQ(resolvedCaseToml(rc), resolvedCaseToml(c));
+  Simulation<2> sim(rc);
+  sim.restore(readCheckpoint<2>(file).state);
+  expectSameState<2>(ck.state, sim.state());
+  EXPECT_EQ(sim.time(), ck.state.t);
+  EXPECT_EQ(sim.counters().steps, 25);
+}
+
+TEST(Checkpoint, UnusableCheckpointsNameTheFileAndTheReason) {
+  const TempDir dir("checkpoint_errors");
+  auto reason = [](auto&& read) -> std::string {
+    try {
+      read();
+    } catch (const CheckpointError& e) {
+      return e.what();
+    }
+    return "no CheckpointError";
+  };
+  const fs::path missing = dir.path / "missing.h5";
+  EXPECT_EQ(reason([&] { readCheckpointInfo(missing); }), "checkpoint " + missing.string() + ": no such file");
+
+  const fs::path text = dir.path / "text.h5";
+  std::ofstream(text) << "not a checkpoint\n";
+  EXPECT_EQ(reason([&] { readCheckpoint<2>(text); }), "checkpoint " + text.string() + ": not an HDF5 file");
+
+  const CaseSpec c = sepCase();
+  Checkpoint<2> ck = midRunCheckpoint(c);
+  const fs::path good = dir.path / "good.h5";
+  writeCheckpoint(good, ck);
+  const fs::path cut = dir.path / "cut.h5";
+  {
+    std::ifstream in(good, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  }
+  EXPECT_NE(reason([&] { readCheckpoint<2>(cut); }).find("checkpoint " + cut.string() + ": "), std::string::npos);
+  EXPECT_NE(reason([&] { readCheckpoint<2>(cut); }), "no CheckpointError");
+
+  EXPECT_EQ(reason([&] { readCheckpoint<1>(good); }), "checkpoint " + good.string() + ": dimension 2, expected 1");
+
+  ck.undexVersion = "0.0.1";
+  const fs::path old = dir.path / "old.h5";
+  writeCheckpoint(old, ck);
+  const std::string versionError = reason([&] { readCheckpointInfo(old); });
+  EXPECT_NE(versionError.find("written by undex 0.0.1, this is undex " + std::string(kVersion)), std::string::npos)
+      << versionError;
+  EXPECT_NE(reason([&] { checkpointCase(old); }), "no CheckpointError");
+
+  // The state of one case does not go into a Simulation of another.
+  Simulation<2> other(testing::loadCase("sep_cylinder.toml", {"particles.dx=1.25e-3", "time.end=1e-6"}));
+  try {
+    other.restore(readCheckpoint<2>(good).state);
+    ADD_FAILURE() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("real particles"), std::string::npos) << e.what();
+  }
+
+  // On a restart only the keys that change nothing in the run may be overridden.
+  EXPECT_EQ(checkpointCase(good, {"time.max_steps=10"}).time.maxSteps, 10);
+  try {
+    checkpointCase(good, {"time.end=2e-6"});
+    ADD_FAILURE() << "expected a CaseError";
+  } catch (const CaseError& e) {
+    EXPECT_EQ(e.key(), "time.end");
+    EXPECT_NE(e.reason().find("cannot be changed on a restart"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace undex

@@ -1,0 +1,78 @@
+// Bitwise comparison of two saved Simulation states (checkpoint and restart tests).
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "sim/simulation.hpp"
+
+namespace undex::testing {
+
+/// Same length and the same bytes (NaN and −0 included, unlike ==).
+template <class T>
+void expectSameBits(const std::vector<T>& a, const std::vector<T>& b, const std::string& name) {
+  ASSERT_EQ(a.size(), b.size()) << name;
+  if (!a.empty()) {
+    EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(T)), 0) << name << " differs";
+  }
+}
+
+inline void expectSameBits(double a, double b, const std::string& name) {
+  EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0) << name << ": " << a << " vs " << b;
+}
+
+/// Every array and scalar of the two states, bit for bit.
+template <int D>
+void expectSameState(const typename Simulation<D>::State& a, const typename Simulation<D>::State& b) {
+  const Particles<D>&P = a.particles, &Q = b.particles;
+  EXPECT_EQ(P.nReal, Q.nReal);
+  for (int k = 0; k < D; ++k) {
+    const std::string s = std::to_string(k);
+    expectSameBits(P.x[k], Q.x[k], "x" + s);
+    expectSameBits(P.v[k], Q.v[k], "v" + s);
+    expectSameBits(P.a[k], Q.a[k], "a" + s);
+    expectSameBits(a.markerX[k], b.markerX[k], "marker x" + s);
+    expectSameBits(a.markerV[k], b.markerV[k], "marker v" + s);
+  }
+  expectSameBits(P.m, Q.m, "m");
+  expectSameBits(P.rho, Q.rho, "rho");
+  expectSameBits(P.e, Q.e, "e");
+  expectSameBits(P.h, Q.h, "h");
+  expectSameBits(P.p, Q.p, "p");
+  expectSameBits(P.c, Q.c, "c");
+  expectSameBits(P.mat, Q.mat, "mat");
+  expectSameBits(P.id, Q.id, "id");
+  expectSameBits(P.burn, Q.burn, "burn");
+  expectSameBits(P.tLight, Q.tLight, "tLight");
+  expectSameBits(P.drho, Q.drho, "drho");
+  expectSameBits(P.de, Q.de, "de");
+  expectSameBits(P.dh, Q.dh, "dh");
+  expectSameBits(P.maxMu, Q.maxMu, "maxMu");
+  expectSameBits(P.boundaryPower, Q.boundaryPower, "boundaryPower");
+  expectSameBits(P.fallback, Q.fallback, "fallback");
+  ASSERT_EQ(a.envelope.size(), b.envelope.size());
+  for (std::size_t i = 0; i < a.envelope.size(); ++i) {
+    const std::string s = " of id " + std::to_string(i);
+    expectSameBits(a.envelope[i].p, b.envelope[i].p, "envelope p" + s);
+    expectSameBits(a.envelope[i].t, b.envelope[i].t, "envelope t" + s);
+    for (int k = 0; k < D; ++k) expectSameBits(a.envelope[i].x[k], b.envelope[i].x[k], "envelope x" + s);
+    if (::testing::Test::HasFailure()) return;  // one report is enough
+  }
+  EXPECT_EQ(a.counters.steps, b.counters.steps);
+  EXPECT_EQ(a.counters.pairs, b.counters.pairs);
+  EXPECT_EQ(a.counters.fallbacks, b.counters.fallbacks);
+  EXPECT_EQ(a.counters.wallCrossings, b.counters.wallCrossings);
+  expectSameBits(a.t, b.t, "t");
+  expectSameBits(a.dtFirst, b.dtFirst, "dtFirst");
+  expectSameBits(a.dtLast, b.dtLast, "dtLast");
+  expectSameBits(a.boundaryPower, b.boundaryPower, "boundaryPower");
+  expectSameBits(a.boundaryWork, b.boundaryWork, "boundaryWork");
+  expectSameBits(a.cellSize, b.cellSize, "cellSize");
+  expectSameBits(a.cellRadius, b.cellRadius, "cellRadius");
+  EXPECT_EQ(a.cutCount, b.cutCount);
+}
+
+}  // namespace undex::testing
