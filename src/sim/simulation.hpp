@@ -403,6 +403,27 @@ class Simulation {
                                                   [&](const auto& mm) { return mm.name == r.material; }) -
                                      case_.materials.begin());
       if (burnOf_[static_cast<std::size_t>(m)] < 0) continue;
+      // The faces where the lattice puts them: half a spacing beyond the outermost
+      // particles of the region, so that no marker sits on a particle when a face of the
+      // box falls on a lattice site (a particle on a marker gets an enormous kick).
+      std::array<double, D> boxMin{}, boxMax{};
+      for (int k = 0; k < D; ++k) {
+        boxMin[k] = std::numeric_limits<double>::max();
+        boxMax[k] = std::numeric_limits<double>::lowest();
+      }
+      for (std::size_t i = 0; i < P_.nReal; ++i) {
+        if (P_.mat[i] != m) continue;
+        bool inside = true;
+        for (int k = 0; k < D; ++k)
+          inside = inside && P_.x[k][i] >= r.boxMin[k] - 0.5 * dx && P_.x[k][i] <= r.boxMax[k] + 0.5 * dx;
+        if (!inside) continue;
+        for (int k = 0; k < D; ++k) {
+          boxMin[k] = std::min(boxMin[k], P_.x[k][i] - 0.5 * dx);
+          boxMax[k] = std::max(boxMax[k], P_.x[k][i] + 0.5 * dx);
+        }
+      }
+      for (int k = 0; k < D; ++k)
+        if (boxMin[k] > boxMax[k]) boxMin[k] = r.boxMin[k], boxMax[k] = r.boxMax[k];  // no particles
       auto interior = [&](int k, int side) {
         const double x = side == 0 ? r.boxMin[k] : r.boxMax[k];
         const double tol = 1e-9 * (g.max[k] - g.min[k]);
@@ -411,7 +432,7 @@ class Simulation {
       for (int k = 0; k < D; ++k)
         for (int side = 0; side < 2; ++side) {
           if (!interior(k, side)) continue;
-          const double xk = side == 0 ? r.boxMin[k] : r.boxMax[k];
+          const double xk = side == 0 ? boxMin[k] : boxMax[k];
           if constexpr (D == 1) {
             sites.push_back(Vec<D>{{xk}});
           } else {
@@ -424,8 +445,8 @@ class Simulation {
                 count[b] = 1;
                 continue;
               }
-              lo[b] = std::max(r.boxMin[b], g.min[b]);
-              const double hi = std::min(r.boxMax[b], g.max[b]);
+              lo[b] = std::max(boxMin[b], g.min[b]);
+              const double hi = std::min(boxMax[b], g.max[b]);
               count[b] = std::max(1L, std::lround((hi - lo[b]) / dx));
               step[b] = (hi - lo[b]) / static_cast<double>(count[b]);
               total *= count[b];
@@ -449,7 +470,7 @@ class Simulation {
                 if (interior(b, sb) && k == 0) {
                   Vec<D> x;
                   x[k] = xk;
-                  x[b] = sb == 0 ? r.boxMin[b] : r.boxMax[b];
+                  x[b] = sb == 0 ? boxMin[b] : boxMax[b];
                   sites.push_back(x);
                 }
             }
