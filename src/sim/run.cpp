@@ -65,6 +65,33 @@ constexpr double bytesPerParticle() {
   return state + derivs + half + cells;
 }
 
+/// "estimate ..." from a few real steps of `sim` (at most ~1 s of them), which it advances.
+template <int D>
+std::string timeEstimate(Simulation<D>& sim, const CaseSpec& c) {
+  using Clock = std::chrono::steady_clock;
+  auto start = Clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  long n = 0;
+  double simulated = 0.0;
+  try {
+    if (sim.time() < c.time.end) sim.step(c.time.end);  // warm-up: first touch of the buffers
+    start = Clock::now();
+    while (n < 50 && (n < 3 || elapsed() < 1.0) && sim.time() < c.time.end) {
+      simulated += sim.step(c.time.end);
+      ++n;
+    }
+  } catch (const InstabilityError& e) {
+    return fmt::format("estimate    none: the run goes unstable within {} steps ({})\n", n, e.what());
+  }
+  if (n == 0 || simulated <= 0.0) return {};
+  const double perStep = elapsed() / static_cast<double>(n);
+  const double steps = (c.time.end - c.time.start) / (simulated / static_cast<double>(n));
+  const double wall = steps * perStep;
+  return fmt::format("estimate    ~{:.0f} steps, ~{:.0f} s wall on {} threads ({:.3g} ms per step over {} trial steps; "
+                     "the step shrinks once an explosive burns, so take it as a lower bound)\n",
+                     steps, wall, omp_get_max_threads(), 1e3 * perStep, n);
+}
+
 template <int D>
 std::string infoTyped(const CaseSpec& c) {
   Simulation<D> sim(c);
@@ -89,6 +116,7 @@ std::string infoTyped(const CaseSpec& c) {
   s += fmt::format("first dt    {:.4e} s  (~{:.0f} steps to t = {:g} s at that step)\n", sim.firstTimeStep(),
                    (c.time.end - c.time.start) / sim.firstTimeStep(), c.time.end);
   s += fmt::format("formulation {}\n", c.solver.formulation == Formulation::Mls ? "mls" : "conservative");
+  s += timeEstimate(sim, c);
   for (const auto& x : sim.explosives()) {
     s += fmt::format("explosive   {}: C-J state from its JWL constants: D = {:.1f} m/s, P_CJ = {:.4g} GPa, "
                      "rho_CJ = {:.1f} kg/m3, u_CJ = {:.1f} m/s; burns at D = {:.1f} m/s\n",

@@ -512,11 +512,13 @@ class Simulation {
     P_.resizeState(n);
     binParticles(n);
     const auto order = cells_.order();
+    // Through one scratch buffer kept across sorts: no allocation once it has grown.
     auto permute = [&](auto& vec) {
       using T = typename std::decay_t<decltype(vec)>::value_type;
-      std::vector<T> tmp(n);
+      sortScratch_.resize(std::max(sortScratch_.size(), (n * sizeof(T) + sizeof(double) - 1) / sizeof(double)));
+      T* tmp = reinterpret_cast<T*>(sortScratch_.data());
       for (std::size_t s = 0; s < n; ++s) tmp[s] = vec[order[s]];
-      std::copy(tmp.begin(), tmp.end(), vec.begin());
+      std::copy(tmp, tmp + n, vec.begin());
     };
     for (int k = 0; k < D; ++k) {
       permute(P_.x[k]);
@@ -576,6 +578,7 @@ class Simulation {
   double boundaryPower_ = 0.0, boundaryWork_ = 0.0;
   Particles<D> P_;
   CellList<D> cells_;
+  std::vector<double> sortScratch_;  ///< sortByCell's buffer (derived, not state)
   LeapFrog<D> integrator_;
   RunCounters counters_;
   double dtFirst_ = 0.0, dtLast_ = 0.0;
