@@ -73,6 +73,12 @@ class CellList {
     order_.resize(n);
     cursor_.assign(cellStart_.begin(), cellStart_.end() - 1);
     for (std::size_t i = 0; i < n; ++i) order_[cursor_[cellOf_[i]]++] = static_cast<Index>(i);
+    // The positions again in cell order, so a sweep over a run of candidates reads them
+    // contiguously instead of through order().
+    for (int k = 0; k < D; ++k) {
+      sortedX_[k].resize(n);
+      for (std::size_t s = 0; s < n; ++s) sortedX_[k][s] = x[k][order_[s]];
+    }
   }
 
   /// Calls f(first, last) for each run of candidates (particle indices, contiguous in
@@ -134,6 +140,8 @@ class CellList {
 
   /// Particle indices in cell order (for re-sorting the particle arrays).
   std::span<const Index> order() const { return order_; }
+  /// Coordinate k of the particles in cell order: sortedPosition(k)[s] = x[k][order()[s]].
+  const double* sortedPosition(int k) const { return sortedX_[k].data(); }
   double cellSize() const { return cell_; }
   double defaultRadius() const { return radius_; }
   std::size_t size() const { return n_; }
@@ -175,6 +183,7 @@ class CellList {
   Vec<D> lo_{}, extent_{};
   std::array<long, D> dims_{};
   std::vector<Index> cellOf_, cellStart_, order_, cursor_;
+  std::array<std::vector<double>, D> sortedX_;
 };
 
 }  // namespace undex

@@ -10,6 +10,7 @@
 #include "core/particles.hpp"
 #include "kernel/cubic_spline.hpp"
 #include "mls/moment_matrix.hpp"
+#include "neighbors/cell_list.hpp"
 #include "physics/viscosity.hpp"
 
 namespace undex::detail {
@@ -29,25 +30,29 @@ struct NeighbourCache {
 
   /// Keep the candidates of one run within the support: every candidate is written to the
   /// next slot and the slot advances only if it is inside (no unpredictable branch).
-  /// A run that might not fit sets `overflow` and stops the caching.
-  template <class X>
-  void keepWithin(const X& x, const Vec<D>& xi, double supp2, const std::uint32_t* first,
+  /// A run that might not fit sets `overflow` and stops the caching. The run is given as
+  /// pointers into the cell list's order(); positions are read from its cell-ordered copy.
+  template <int Dim = D>
+  void keepWithin(const CellList<Dim>& cells, const Vec<D>& xi, double supp2, const std::uint32_t* first,
                   const std::uint32_t* last) {
     if (overflow) return;
     if (count + (last - first) > kCapacity) {
       overflow = true;
       return;
     }
+    const std::uint32_t* order = cells.order().data();
+    const auto begin = first - order, end = last - order;
+    const double* xs[D];
+    for (int k = 0; k < D; ++k) xs[k] = cells.sortedPosition(k);
     int c = count;
-    for (const std::uint32_t* s = first; s != last; ++s) {
-      const std::uint32_t jj = *s;
+    for (auto s = begin; s != end; ++s) {
       double rr = 0.0;
       for (int k = 0; k < D; ++k) {
-        const double d = x[k][jj] - xi[k];
+        const double d = xs[k][s] - xi[k];
         dx[k][c] = d;
         rr += d * d;
       }
-      j[c] = jj;
+      j[c] = order[s];
       r2[c] = rr;
       c += rr < supp2 ? 1 : 0;
     }

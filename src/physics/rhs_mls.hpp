@@ -78,7 +78,7 @@ inline std::size_t mlsParticleRhs(Particles<D>& P, const CellList<D>& cells, con
   detail::NeighbourCache<D> nb;
   Mm mm;
   cells.forEachCandidateRun(xi, radius, [&](const std::uint32_t* first, const std::uint32_t* last) {
-    nb.keepWithin(P.x, xi, supp2, first, last);
+    nb.keepWithin(cells, xi, supp2, first, last);
   });
   std::size_t pairs = 0;
   if (!nb.overflow) {
