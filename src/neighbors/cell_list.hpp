@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/parallel.hpp"
 #include "core/vec.hpp"
 
 namespace undex {
@@ -62,22 +63,26 @@ class CellList {
 
     cellOf_.resize(n);
     cellStart_.assign(nCells + 1, 0);
-    for (std::size_t i = 0; i < n; ++i) {
+    const auto ln = static_cast<long>(n);
+#pragma omp parallel for schedule(static) if (ln > kParallelThreshold)
+    for (long li = 0; li < ln; ++li) {
+      const auto i = static_cast<std::size_t>(li);
       Vec<D> p;
       for (int k = 0; k < D; ++k) p[k] = x[k][i];
-      const auto c = static_cast<Index>(linearCell(cellCoords(p)));
-      cellOf_[i] = c;
-      ++cellStart_[c + 1];
+      cellOf_[i] = static_cast<Index>(linearCell(cellCoords(p)));
     }
+    for (std::size_t i = 0; i < n; ++i) ++cellStart_[cellOf_[i] + 1];
     for (std::size_t c = 0; c < nCells; ++c) cellStart_[c + 1] += cellStart_[c];
     order_.resize(n);
     cursor_.assign(cellStart_.begin(), cellStart_.end() - 1);
     for (std::size_t i = 0; i < n; ++i) order_[cursor_[cellOf_[i]]++] = static_cast<Index>(i);
     // The positions again in cell order, so a sweep over a run of candidates reads them
     // contiguously instead of through order().
-    for (int k = 0; k < D; ++k) {
-      sortedX_[k].resize(n);
-      for (std::size_t s = 0; s < n; ++s) sortedX_[k][s] = x[k][order_[s]];
+    for (int k = 0; k < D; ++k) sortedX_[k].resize(n);
+#pragma omp parallel for schedule(static) if (ln > kParallelThreshold)
+    for (long ls = 0; ls < ln; ++ls) {
+      const auto s = static_cast<std::size_t>(ls);
+      for (int k = 0; k < D; ++k) sortedX_[k][s] = x[k][order_[s]];
     }
   }
 

@@ -497,7 +497,11 @@ class Simulation {
 
   /// Largest pressure each real particle has seen, when and where.
   void updateEnvelope() {
-    for (std::size_t i = 0; i < P_.nReal; ++i) {
+    const auto n = static_cast<long>(P_.nReal);
+    // Ids are unique: each particle writes only its own slot.
+#pragma omp parallel for schedule(static) if (n > kParallelThreshold)
+    for (long li = 0; li < n; ++li) {
+      const auto i = static_cast<std::size_t>(li);
       Peak& pk = envelope_[static_cast<std::size_t>(P_.id[i])];
       if (P_.p[i] <= pk.p) continue;
       pk.p = P_.p[i];
@@ -545,6 +549,18 @@ class Simulation {
 
   /// Stop with a diagnostic on NaN, non-positive density or smoothing length.
   void checkState(const char* when) const {
+    // Look in parallel, report serially (the first bad particle in memory order).
+    const auto n = static_cast<long>(P_.nReal);
+    long bad = 0;
+#pragma omp parallel for schedule(static) reduction(+ : bad) if (n > kParallelThreshold)
+    for (long li = 0; li < n; ++li) {
+      const auto i = static_cast<std::size_t>(li);
+      bool ok = std::isfinite(P_.rho[i]) && P_.rho[i] > 0.0 && std::isfinite(P_.e[i]) && std::isfinite(P_.h[i]) &&
+                P_.h[i] > 0.0 && std::isfinite(P_.p[i]);
+      for (int k = 0; k < D; ++k) ok = ok && std::isfinite(P_.x[k][i]) && std::isfinite(P_.v[k][i]);
+      bad += ok ? 0 : 1;
+    }
+    if (bad == 0) return;
     for (std::size_t i = 0; i < P_.nReal; ++i) {
       bool ok = std::isfinite(P_.rho[i]) && P_.rho[i] > 0.0 && std::isfinite(P_.e[i]) &&
                 std::isfinite(P_.h[i]) && P_.h[i] > 0.0 && std::isfinite(P_.p[i]);
