@@ -11,6 +11,7 @@ endif()
 
 option(UNDEX_WERROR "Treat warnings as errors" OFF)
 option(UNDEX_BUILD_TESTS "Build the unit and validation tests" ON)
+option(UNDEX_BUILD_BENCH "Define the micro-benchmarks (target undex_bench, built by `make bench`)" ON)
 option(UNDEX_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(UNDEX_NATIVE "Compile for this machine's CPU (-march=native): AVX2/AVX-512 and FMA in the neighbour loops" ON)
 
@@ -55,8 +56,13 @@ endif()
 file(GLOB UNDEX_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)
 add_executable(undex ${UNDEX_APP_SOURCES})
 target_link_libraries(undex PRIVATE undex_lib CLI11::CLI11 undex_warnings)
+# `undex validate` runs ${UNDEX_SOURCE_DIR}/validation/validate.py.
+target_compile_definitions(undex PRIVATE UNDEX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 if(UNDEX_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(UNDEX_BUILD_BENCH)
+  add_subdirectory(bench)
 endif()

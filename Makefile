@@ -13,9 +13,9 @@ SET      ?= $(if $(filter sep_cylinder,$(CASE_NAME)),--set particles.dx=1e-3,)
 
 # Debian packages the build, the tests and the plots need.
 DEB_PACKAGES := cmake g++ make pkg-config libtomlplusplus-dev libcli11-dev libfmt-dev \
-                nlohmann-json3-dev libhdf5-dev libgtest-dev libbenchmark-dev python3-matplotlib python3-numpy python3-vtk9
+                nlohmann-json3-dev libhdf5-dev libgtest-dev libbenchmark-dev python3-matplotlib python3-numpy python3-vtk9 time
 
-.PHONY: all deps configure build run test validate clean
+.PHONY: all deps configure build run test validate bench clean
 
 all: build
 
@@ -53,8 +53,17 @@ test: PRESET = ci
 test: build
 	@ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
+# Every validation case at full resolution: validation/report.md (one line per check) and
+# the figures; exits non-zero when a bounded check fails (the report says which).
 validate: build
-	@bash validation/validate.sh $(UNDEX)
+	@$(UNDEX) validate; status=$$?; echo "make: the validation report is validation/report.md"; exit $$status
+
+# Micro-benchmarks, then end-to-end runs on 1 and 2 threads (docs/performance.md). The
+# bench binary is outside the default build; BENCH_QUICK=1 skips the full SEP run and 1e6 sizes.
+bench: configure
+	@cmake --build $(BUILD) -j $(JOBS) --target undex undex_bench
+	@bash bench/run_bench.sh $(UNDEX) $(BUILD)/bin/undex_bench bench/results
+	@echo "make: the benchmark table is bench/results/bench.md (bench.csv and scaling.png beside it; docs/performance.md explains them)"
 
 clean:
 	rm -rf $(BUILD) build-debug build-sanitize

@@ -9,3 +9,8 @@ target_compile_definitions(undex_tests PRIVATE UNDEX_SOURCE_DIR="${CMAKE_SOURCE_
                            UNDEX_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_dependencies(undex_tests undex)  # tests/sim/test_interrupt.cpp runs ${CMAKE_BINARY_DIR}/bin/undex
 gtest_discover_tests(undex_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# Smoke test of `undex validate` (validation/validate.py, the Sod checks' quick variant, ~7 s):
+# the runs, the plot scripts' --json, the bounds and runs/validation/report-quick.md.
+add_test(NAME UndexValidate.QuickSod COMMAND undex validate --quick --only sod --threads 1)
+set_tests_properties(UndexValidate.QuickSod PROPERTIES TIMEOUT 300)

@@ -1,4 +1,4 @@
-// The `undex` command line: run a case, describe a case, print the version.
+// The `undex` command line: run a case, describe a case, run the validation, print the version.
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -11,6 +11,7 @@
 #include "core/version.hpp"
 #include "io/case.hpp"
 #include "sim/run.hpp"
+#include "validate_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"undex — SPH hydrocode for explosions in water"};
@@ -40,7 +41,21 @@ int main(int argc, char** argv) {
   info->add_option("case", infoPath, "Case file (TOML)")->required()->check(CLI::ExistingFile);
   info->add_option("--set", infoOverrides, "Override a case key (as for run)");
 
+  undex::app::ValidateOptions validateOptions;
+  auto* validate = app.add_subcommand(
+      "validate", "Run every validation case against its reference and write validation/report.md");
+  validate->add_flag("--quick", validateOptions.quick,
+                     "Coarse, fast variants only; report in runs/validation/report-quick.md");
+  validate->add_option("--only", validateOptions.only,
+                       "Only these cases: sod noh water_shock piston tnt_slab sep_cylinder");
+  validate->add_option("--threads", validateOptions.threads, "OpenMP threads per run (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
+  validate->add_flag("--reuse-runs", validateOptions.reuseRuns,
+                     "Keep completed run directories of an earlier validation (for developing the checks)");
+
   CLI11_PARSE(app, argc, argv);
+
+  if (*validate) return undex::app::runValidate(validateOptions, argv[0]);
 
   try {
     if (*run) {

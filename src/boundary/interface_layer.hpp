@@ -80,15 +80,15 @@ class InterfaceLayer {
     }
   }
 
-  /// Add the repulsion to the real particles' accelerations; returns Σ m_i a_i·v_i, the
-  /// rate of work it does [W].
-  double addForce(Particles<D>& P) {
-    if (empty() || params_.strength == 0.0) return 0.0;
+  /// Add the repulsion to the real particles' accelerations and its rate of work on each,
+  /// m_i a_i·v_i [W], to P.boundaryPower (summed by the caller in a fixed order, so the
+  /// total does not depend on the thread count).
+  void addForce(Particles<D>& P) {
+    if (empty() || params_.strength == 0.0) return;
     markers_.build(x_, size(), params_.range);
     const double r0 = params_.range;
-    double power = 0.0;
     const auto n = static_cast<long>(P.nReal);
-#pragma omp parallel for schedule(static) reduction(+ : power) if (n > 2048)
+#pragma omp parallel for schedule(static) if (n > 2048)
     for (long li = 0; li < n; ++li) {
       const auto i = static_cast<std::size_t>(li);
       const Vec<D> xi = P.position(i);
@@ -106,9 +106,8 @@ class InterfaceLayer {
         acc += mag * d;
       });
       for (int k = 0; k < D; ++k) P.a[k][i] += acc[k];
-      power += P.m[i] * dot(acc, P.velocity(i));
+      P.boundaryPower[i] += P.m[i] * dot(acc, P.velocity(i));
     }
-    return power;
   }
 
   /// Distance from marker f to the nearest particle of material `mat` in `cells` (∞ if

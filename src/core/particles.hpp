@@ -34,8 +34,8 @@ struct Particles {
   std::array<std::vector<double>, D> a;
   std::vector<double> drho, de, dh;
   std::vector<double> maxMu;  ///< largest |μ_ij| of the particle's pairs, for dt
-  /// Rate of work done on the particle by mirror particles (walls, axis, pistons) [W]:
-  /// the part of d/dt[m(e + v²/2)] that the mirror neighbours cause.
+  /// Rate of work done on the particle by mirror particles (walls, axis, pistons) and by
+  /// the interface repulsion [W]: the part of d/dt[m(e + v²/2)] that they cause.
   std::vector<double> boundaryPower;
   std::vector<std::uint8_t> fallback;  ///< 1 when the MLS matrix was ill-conditioned
 

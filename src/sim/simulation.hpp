@@ -332,9 +332,9 @@ class Simulation {
                                                                      : computeRhsConservative(P_, cells_, opt_);
     counters_.pairs += st.pairs;
     counters_.fallbacks += st.fallbacks;
-    boundaryPower_ = 0.0;
+    if (!layer_.empty()) layer_.addForce(P_);
+    boundaryPower_ = 0.0;  // mirrors and interface force, in memory order
     for (std::size_t i = 0; i < P_.nReal; ++i) boundaryPower_ += P_.boundaryPower[i];
-    if (!layer_.empty()) boundaryPower_ += layer_.addForce(P_);
   }
 
   /// Drop particles of the cut-out material that no signal from the explosive, lit at its

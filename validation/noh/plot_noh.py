@@ -6,11 +6,17 @@ behind it ρ = ((γ+1)/(γ−1))^(α+1) = 4^(α+1), i.e. 16 (α = 1) and 64 (α 
 ahead of it ρ = (1 + t/r)^α, v = −1, e = 0. Here α counts the converging directions:
 1 for a cylinder, 2 for a sphere.
 
-Usage: plot_noh.py RUNDIR [--alpha 1|2] [-o FILE]. Prints the L1 density error over
-r < 0.9 r_front (the particles that were initially within the domain's inner part).
+Usage: plot_noh.py RUNDIR [--alpha 1|2] [--spherical-rz] [-o FILE] [--json FILE]. Prints the
+L1 density error over r < rmax (0.4: the particles that were initially within the domain's
+inner part). --json FILE also writes the measures of tests/validation/test_noh.cpp, with the
+same definitions: the shock radius (where ρ, in order of r beyond r_s/2, first falls below
+the mean of the exact post- and pre-shock values), the plateau (mean ρ over 0.25-0.75 r_s),
+ρ at the axis (the particle nearest it), the pre-shock error (mean |ρ/ρ_exact − 1| over
+1.25 r_s < r < 0.4) and, for a 2D run without --spherical-rz, max|v_z| / max|v_r|.
 """
 import argparse
 import csv
+import json
 import sys
 from pathlib import Path
 
@@ -25,6 +31,26 @@ def exact_density(r, t, alpha, gamma=5.0 / 3.0):
     rs = t / 3.0
     post = ((gamma + 1.0) / (gamma - 1.0)) ** (alpha + 1)
     return np.where(r < rs, post, (1.0 + t / np.maximum(r, 1e-12)) ** alpha)
+
+
+def measure(r, rho, t, alpha, rmax):
+    """The measures of tests/validation/test_noh.cpp (NohMeasure), same definitions."""
+    rs = t / 3.0
+    post, pre = 4.0 ** (alpha + 1), 4.0 ** alpha
+    order = np.argsort(r, kind="stable")
+    r, rho = r[order], rho[order]
+    exact = exact_density(r, t, alpha)
+    past = np.nonzero((r > 0.5 * rs) & (rho < 0.5 * (post + pre)))[0]
+    plateau = (r > 0.25 * rs) & (r < 0.75 * rs)
+    ahead = (r > 1.25 * rs) & (r < rmax)
+    return {
+        "shock_radius": float(r[past[0]]) if past.size else None,
+        "shock_radius_exact": rs,
+        "plateau_density": float(rho[plateau].mean()),
+        "plateau_density_exact": post,
+        "axis_density": float(rho[0]),
+        "pre_shock_relative_l1": float(np.mean(np.abs(rho[ahead] / exact[ahead] - 1.0))),
+    }
 
 
 def last_snapshot(run):
@@ -48,11 +74,10 @@ def main():
     ap.add_argument("--spherical-rz", action="store_true", help="2D axisymmetric run of the spherical problem")
     ap.add_argument("--rmax", type=float, default=0.4, help="plot and L1 over r < rmax")
     ap.add_argument("-o", "--output", type=Path, default=None)
+    ap.add_argument("--json", type=Path, default=None, help="also write the measured numbers to this JSON file")
     a = ap.parse_args()
     alpha = a.alpha
     if alpha is None:
-        import json
-
         geom = json.load(open(a.run / "summary.json"))["geometry"]
         alpha = 2 if geom == "spherical" or a.spherical_rz else 1
     t, d = last_snapshot(a.run)
@@ -79,6 +104,14 @@ def main():
     fig.tight_layout()
     out = a.output or a.run / "noh.png"
     fig.savefig(out, dpi=110)
+    if a.json:
+        m = {"run": str(a.run), "figure": str(out), "time": t, "alpha": alpha, "particles": int(r.size),
+             "particles_within_rmax": int(sel.sum()),
+             "rmax": a.rmax, "l1_density": l1, "l1_density_relative": l1_rel}
+        m.update(measure(r, d["rho"], t, alpha, a.rmax))
+        if "z" in d.dtype.names and not a.spherical_rz:
+            m["max_abs_vz_over_max_abs_vr"] = float(np.max(np.abs(d["vz"])) / np.max(np.abs(d["vr"])))
+        a.json.write_text(json.dumps(m, indent=2) + "\n")
     return 0
 
 

@@ -1,15 +1,18 @@
 #!/usr/bin/python3
 """The paper's piston problem (its Figs. 1 and 2): 1D cylindrical vs 2D Cartesian.
 
-Usage: plot_piston.py RUN_1D RUN_2D [-o PREFIX]
+Usage: plot_piston.py RUN_1D RUN_2D [-o PREFIX] [--json FILE]
 Draws PREFIX_profiles.png (density along a radius at every snapshot: lines for the 1D
 cylindrical run, circles for the 2D Cartesian run, binned by radius in bins of one
 initial spacing) and PREFIX_map.png (the 2D density field at the last snapshot), and
 prints, per snapshot, the L1 difference between the two profiles relative to the 1D
-density rise (max ρ − ρ0).
+density rise (max ρ − ρ0). --json FILE also writes those numbers and the piston's work per
+unit length of each run (summary.json; the 2D run is a quarter plane, so its work counts
+four times), the measures of tests/validation/test_piston.cpp.
 """
 import argparse
 import csv
+import json
 import sys
 from pathlib import Path
 
@@ -54,7 +57,9 @@ def main():
     ap.add_argument("run2d", type=Path)
     ap.add_argument("--dx", type=float, default=None, help="bin width (default: the 1D run's spacing)")
     ap.add_argument("-o", "--prefix", type=Path, default=None)
+    ap.add_argument("--json", type=Path, default=None, help="also write the measured numbers to this JSON file")
     a = ap.parse_args()
+    per_time = []
     s1, s2 = snapshots(a.run1d), snapshots(a.run2d)
     dx = a.dx or float(np.median(np.diff(np.sort(s1[0][1]["r"]))))
     prefix = a.prefix or (a.run2d / "piston")
@@ -65,6 +70,7 @@ def main():
             continue
         l1, rc, rho2, rise = compare(d1, d2, dx)
         worst = max(worst, l1)
+        per_time.append({"time": t1, "l1_relative_to_rise": l1, "rise": float(rise)})
         print(f"t = {t1 * 1e6:6.2f} us: L1(2D - 1D) / (rho_max - rho0) = {l1:.4f}")
         order = np.argsort(d1["r"])
         line, = ax.plot(d1["r"][order] * 1e3, d1["rho"][order], "-", lw=1.3, label=f"{t1 * 1e6:g} µs, 1D cylindrical")
@@ -87,6 +93,16 @@ def main():
     ax.set_title(f"2D Cartesian piston, density at {t * 1e6:g} µs")
     fig.tight_layout()
     fig.savefig(f"{prefix}_map.png", dpi=110)
+    if a.json:
+        w1 = json.loads((a.run1d / "summary.json").read_text())["conservation"]["boundary_work"]
+        w2 = 4.0 * json.loads((a.run2d / "summary.json").read_text())["conservation"]["boundary_work"]
+        a.json.write_text(json.dumps({
+            "run_1d": str(a.run1d), "run_2d": str(a.run2d), "dx": dx,
+            "figures": [f"{prefix}_profiles.png", f"{prefix}_map.png"],
+            "snapshots": per_time, "worst_l1_relative_to_rise": worst,
+            "end_l1_relative_to_rise": per_time[-1]["l1_relative_to_rise"] if per_time else None,
+            "piston_work_1d": w1, "piston_work_2d": w2, "piston_work_ratio_2d_over_1d": w2 / w1,
+        }, indent=2) + "\n")
     return 0
 
 

@@ -3,7 +3,7 @@
 
 Usage:
     /usr/bin/python3 validation/sod/plot_sod.py RUNDIR [RUNDIR2] [-o FILE]
-                                               [--gamma 1.4] [--x0 0.5]
+                                               [--gamma 1.4] [--x0 0.5] [--json FILE]
 
 Reads RUNDIR/snapshots/index.csv (header ``index,time,file``; ``file`` is
 relative to snapshots/), takes the snapshot with the latest time and draws
@@ -14,7 +14,10 @@ overlaid. Snapshot CSVs are 1D planar (x,vx,rho,p,e,h,mat) or 2D Cartesian
 (x,y,vx,vy,rho,p,e,h,mat); 2D particles are all drawn against x.
 
 Prints, for each run, the L1 density error mean_i |rho_i - rho_exact(x_i, t)|
-over all particles.
+over all particles. --json FILE also writes, per run, that error, the particle count
+and, for a 2D run, max|v_y| / max|v_x| (cross-flow); when RUNDIR2 is a 1D run, the
+mean |rho_1 - rho_2(x)| of the first run against the second's profile (sorted by x,
+linearly interpolated), as tests/validation/test_sod.cpp compares the 2D strip with 1D.
 
 The exact solution is an independent numpy implementation of E. F. Toro,
 "Riemann Solvers and Numerical Methods for Fluid Dynamics", 3rd ed.,
@@ -26,6 +29,7 @@ for x > x0.
 
 import argparse
 import csv
+import json
 import math
 import os
 import sys
@@ -196,6 +200,7 @@ def main(argv=None):
     ap.add_argument("-o", "--output", help="output image (default RUN_DIR/sod.png)")
     ap.add_argument("--gamma", type=float, default=1.4, help="ratio of specific heats (1.4)")
     ap.add_argument("--x0", type=float, default=0.5, help="diaphragm position (0.5)")
+    ap.add_argument("--json", help="also write the measured numbers to this JSON file")
     args = ap.parse_args(argv)
 
     exact = ExactRiemann(SOD_LEFT, SOD_RIGHT, args.gamma)
@@ -210,7 +215,7 @@ def main(argv=None):
         label = run_label(rd, other)
         print(f"{label}: t = {t:.6g}, {cols['x'].size} particles ({dim}D), "
               f"L1 density error = {l1:.6e}")
-        runs.append(dict(label=label, t=t, cols=cols, l1=l1, dim=dim))
+        runs.append(dict(label=label, t=t, cols=cols, l1=l1, dim=dim, run_dir=rd))
 
     fig, axes = plt.subplots(2, 2, figsize=(10, 7.5), sharex=True)
     panels = (("rho", 0, r"density $\rho$"), ("vx", 1, r"velocity $v_x$"),
@@ -247,7 +252,29 @@ def main(argv=None):
     out = args.output or os.path.join(args.run_dir, "sod.png")
     fig.savefig(out, dpi=130)
     print(f"wrote {out}")
+    if args.json:
+        write_json(args.json, runs, out)
     return 0
+
+
+def write_json(path, runs, figure):
+    """The measured numbers of each run (and of the first against the second) as JSON."""
+    out = {"figure": str(figure), "runs": []}
+    for r in runs:
+        c = r["cols"]
+        entry = {"run": r["run_dir"], "label": r["label"], "time": r["t"], "particles": int(c["x"].size),
+                 "dimension": r["dim"], "l1_density": r["l1"]}
+        if r["dim"] == 2:
+            entry["max_abs_vy_over_max_abs_vx"] = float(np.max(np.abs(c["vy"])) / np.max(np.abs(c["vx"])))
+        out["runs"].append(entry)
+    if len(runs) == 2 and runs[1]["dim"] == 1:
+        ref = runs[1]["cols"]
+        order = np.argsort(ref["x"])
+        prof = np.interp(runs[0]["cols"]["x"], ref["x"][order], ref["rho"][order])
+        out["l1_density_first_vs_second"] = float(np.mean(np.abs(runs[0]["cols"]["rho"] - prof)))
+    with open(path, "w") as fh:
+        json.dump(out, fh, indent=2)
+        fh.write("\n")
 
 
 if __name__ == "__main__":

@@ -1,15 +1,20 @@
 #!/usr/bin/python3
 """Planar piston into Mie-Grueneisen water: pressure profiles against the exact shock.
 
-Usage: plot_water_shock.py RUN [RUN ...] [-o FILE]
+Usage: plot_water_shock.py RUN [RUN ...] [-o FILE] [--json FILE]
 Each RUN is an undex run of cases/water_shock.toml (any piston speed, any formulation).
-Exact (the EOS's reference Hugoniot): U_s = c0 + s u_p, p = rho0 U_s u_p, front at U_s t.
+Exact (the EOS's reference Hugoniot): U_s = c0 + s u_p, p = rho0 U_s u_p,
+rho = rho0 U_s / (U_s - u_p), front at U_s t, piston work p u_p t per unit area.
 Prints, per run, the plateau pressure (middle 60 % between piston and front) against exact.
+--json FILE also writes, per run, the plateau means of p, rho and v, the front (the last
+particle, in x, with p above half the peak), the piston's work and the energy balance
+(E - E0 - W) / W, with their exact values: the measures of tests/validation/test_water_shock.cpp.
 """
 import argparse
 import csv
 import json
 import sys
+import tomllib
 from pathlib import Path
 
 import matplotlib
@@ -25,7 +30,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("runs", nargs="+", type=Path)
     ap.add_argument("-o", "--output", type=Path, default=Path("water_shock.png"))
+    ap.add_argument("--json", type=Path, default=None, help="also write the measured numbers to this JSON file")
     a = ap.parse_args()
+    measured = []
     fig, ax = plt.subplots(figsize=(9, 5))
     for run in a.runs:
         case = (run / "case.toml").read_text()
@@ -46,6 +53,18 @@ def main():
         xp = up * t
         sel = (x > xp + 0.2 * (front - xp)) & (x < xp + 0.8 * (front - xp))
         plateau = p[sel].mean()
+        cons = summary["conservation"]
+        work = cons["boundary_work"]
+        measured.append({
+            "run": str(run), "formulation": summary["formulation"], "piston_velocity": up, "time": t,
+            "dx": float(tomllib.loads(case)["particles"]["dx"]), "particles": summary["particles"],
+            "plateau_pressure": float(plateau), "plateau_pressure_exact": pe,
+            "plateau_density": float(d["rho"][order][sel].mean()), "plateau_density_exact": RHO0 * us / (us - up),
+            "plateau_velocity": float(d["vx"][order][sel].mean()),
+            "front": float(front), "front_exact": us * t,
+            "piston_work": work, "piston_work_exact": RHO0 * us * up * up * t,
+            "energy_balance_error": (cons["end"]["total_energy"] - cons["start"]["total_energy"] - work) / work,
+        })
         label = f"u_p = {up:g} m/s, {summary['formulation']}"
         print(f"{label}: plateau p = {plateau:.4e} Pa (exact {pe:.4e}, {100 * (plateau / pe - 1):+.2f} %), "
               f"front {front * 1e3:.3f} mm (exact {us * t * 1e3:.3f}), "
@@ -59,6 +78,8 @@ def main():
     ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(a.output, dpi=110)
+    if a.json:
+        a.json.write_text(json.dumps({"figure": str(a.output), "runs": measured}, indent=2) + "\n")
     return 0
 
 
