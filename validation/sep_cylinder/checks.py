@@ -1,0 +1,161 @@
+"""The SEP charge in water: the checks of `undex validate` (plot_sep.py measures and writes
+sep_checks.json, with its own tolerances and reasons; the rest of the bounds and reasons
+come from tests/validation/test_sep_cylinder.cpp and DESIGN §4)."""
+import csv
+import json
+
+from harness import Check, run_failed, summary
+
+NAME = "sep_cylinder"
+TITLE = "SEP cylinder in water (paper Figs. 5–6)"
+ABOUT = ("The paper's main problem: a SEP charge 10 mm in diameter and 250 mm long on the axis of an "
+         "axisymmetric (r, z) water domain, lit on the axis at its lower end, to 36 µs, at the paper's "
+         "dx = 0.5 mm (quick: the test's dx = 1 mm to 16 µs); MLS, fictitious interface particles, cut-out "
+         "water. The detonation speed, the shock cone, the steadiness of the front in the detonation's frame, "
+         "the water shock at the charge surface, and the mixing of water and products. The coarse run "
+         "(dx = 1 mm) with and without the interface particles is reported for the mixing.")
+REFERENCE = ("no published numbers in the paper's text: the references follow from the physics "
+             "(validation/sep_cylinder/README.md; DESIGN §4)")
+MACH_MARGIN_DEG = 1.0
+
+
+def validate(ctx):
+    checks, figures = [], []
+    sets = ["particles.dx=1e-3", "time.end=16e-6"] if ctx.quick else []
+    run = ctx.run("sep_cylinder_quick" if ctx.quick else "sep_cylinder_full", "sep_cylinder.toml", sets)
+    label = "dx = 1 mm, to 16 µs" if ctx.quick else "dx = 0.5 mm, to 36 µs"
+    if not run.ok:
+        return [run_failed(NAME, run, label)], []
+    outdir = ctx.figure_dir(NAME) / ("quick" if ctx.quick else "full")
+    lines = []
+    if ctx.plot("sep_cylinder/plot_sep.py", [run.dir, "-o", outdir], None, lines) is None:
+        return checks, []
+    m = json.loads((outdir / "sep_checks.json").read_text())
+    checks += _plot_sep_checks(label, m, ctx.quick)
+    checks += _mixing_checks(label, run, ctx.quick)
+    s = summary(run)
+    checks.append(Check(NAME, label, "energy balance error", s["conservation"]["energy_balance_error"], "", "|·| ≤",
+                        0.01, "a validation allows the MLS form 1 % (the accuracy asked of the other answers; no test "
+                        "sets a bound here). Beside the MLS form's own error, the pressure floor (cavitation), the "
+                        "interface particles' repulsion and the open faces each change the energy of the real "
+                        "particles; (E − E0 − W)/max(|E0|, |E|, |W|) from summary.json, E0 with the chemical energy",
+                        "conservation of energy, the chemical energy e0 included", fmt=".2e", bfmt=".0e"))
+    captions = {
+        "fig5_outline.png": "SEP: the underwater shock (UWS) and the gas–water boundary at the end time (the paper's Fig. 5)",
+        "fig6_peak_pressure.png": "SEP: peak pressure along the shock against r/r0 (the paper's Fig. 6)",
+        "cone_angle.png": "SEP: the cone half-angle, the Mach limit and the front's own Hugoniot angle",
+        "steady_front.png": "SEP: the front at t2 against the front at t1 moved on by D (t2 − t1)",
+        "pressure_map.png": "SEP: pressure at the end time",
+        "mixing.png": "SEP: water inside the gas, gas outside it, gaps, against time",
+        "gauges.png": "SEP: pressure at the gauges",
+    }
+    for name, caption in captions.items():
+        if (outdir / name).is_file():
+            figures.append((outdir / name, caption))
+
+    if not ctx.quick:  # the interface particles on and off, coarse: reported
+        lines.append("\n")
+        for iface in ("true", "false"):
+            r = ctx.run(f"sep_cylinder_coarse_interface_{iface}", "sep_cylinder.toml",
+                        ["particles.dx=1e-3", f"interface.enabled={iface}"])
+            lab = f"dx = 1 mm, interface.enabled = {iface}"
+            if not r.ok:
+                checks.append(run_failed(NAME, r, lab))
+                continue
+            mix = _mixing(r)
+            lines.append(f"-- coarse (dx = 1 mm), interface.enabled = {iface}: mixing per snapshot\n")
+            lines.append((r.dir / "diagnostics" / "mixing.csv").read_text())
+            why = "reported: the interface particles on against off, for comparison (README)"
+            checks += [Check(NAME, lab, "water particles inside the gas at 36 µs", mix[-1]["mixed_water"], reason=why,
+                             reference="the gas–water boundary through the interface markers", fmt="g"),
+                       Check(NAME, lab, "gas particles outside the gas region at 36 µs", mix[-1]["mixed_gas"],
+                             reason=why, reference="the gas–water boundary through the interface markers", fmt="g")]
+    ctx.results_path(NAME, "results.txt").write_text("".join(lines))
+    return checks, figures
+
+
+def _plot_sep_checks(label, m, quick):
+    out = []
+    d = m.get("detonation_speed") or {}
+    out.append(Check(NAME, label, "detonation front speed vs D = 6970 m/s",
+                     100 * d["relative_difference"] if "relative_difference" in d else None, "%", "|·| ≤",
+                     100 * d.get("tolerance", 0.01), d.get("tolerance_reason", "plot_sep.py's tolerance"),
+                     "the programmed-burn lighting speed D (the paper's 6970 m/s)", fmt="+.2f", bfmt="g",
+                     note=f"{d['measured_m_per_s']:.1f} ± {d['std_error_m_per_s']:.1f} m/s" if "measured_m_per_s" in d
+                     else d.get("note", "")))
+    k = m.get("cone_half_angle") or {}
+    theta, sigma, mach = k.get("measured_deg"), k.get("std_error_deg"), k.get("mach_limit_deg")
+    fit = (f"θ = {theta:.2f} ± {sigma:.2f}°, r/r0 {k['fit_r_over_r0'][0]:.1f}–{k['fit_r_over_r0'][1]:.1f}"
+           if theta is not None else k.get("note", ""))
+    mach_ref = "the Mach angle asin(c0/D) = 12.34° (DESIGN §4)"
+    out.append(Check(NAME, label, "cone half-angle θ, lower bound θ_Mach − 2σ", theta, "°", "≥",
+                     None if theta is None else mach - 2 * sigma,
+                     "a compressive shock runs faster than c0, so the angle approaches the Mach angle from above "
+                     "(plot_sep.py's criterion; test_sep_cylinder.cpp asserts θ > θ_Mach)", mach_ref, fmt=".2f",
+                     bfmt=".2f", note=fit))
+    if not quick:
+        out.append(Check(
+            NAME, label, "cone half-angle θ minus the Mach limit", None if theta is None else theta - mach, "°", "≤",
+            MACH_MARGIN_DEG,
+            "far from the charge the half-angle tends to asin(c0/D) (DESIGN §4). Over the fitted r/r0 = 4–15 the "
+            "front's own pressure implies a steady angle asin(U_s(p)/D) of about 12.8°, 0.5° above the limit; "
+            "a front whose angle agreed with its strength would lie within 1° of the limit (twice that 0.5°, "
+            "for the smeared peak's underestimate of p). A larger angle means the front is not yet steady "
+            "in the detonation's frame at these radii, or the SPH shock runs faster than its strength implies",
+            mach_ref, fmt="+.2f", bfmt="g",
+            note="" if theta is None else f"Hugoniot-consistent {k['hugoniot_consistent_deg']:.2f}°"))
+        out.append(Check(NAME, label, "cone angle implied by the front's pressure, asin(U_s(p)/D)",
+                         k.get("hugoniot_consistent_deg"), "°", reason="reported: " + k.get("hugoniot_consistent", ""),
+                         reference="the water Hugoniot U_s = c0 + s u_p", fmt=".2f"))
+    s = m.get("steady_front") or {}
+    out.append(Check(NAME, label, "steady front: mean |Δr| of the UWS at t2 vs t1 moved on by D (t2 − t1)",
+                     s.get("mean_abs_dr_mm"), "mm", "≤", s.get("tolerance_mm", m["dx_mm"]),
+                     s.get("tolerance_reason", "one spacing"), "a front steady in the detonation's frame",
+                     fmt=".3f", bfmt="g",
+                     note=f"t1 = {s['t1_us']:.0f}, t2 = {s['t2_us']:.0f} µs, n = {s['points']}" if "points" in s
+                     else s.get("note", "")))
+    p = m.get("surface_pressure") or {}
+    bound = p.get("bound_gpa")
+    ref = ("the planar head-on impedance match of SEP's C-J state onto water, 11.664 GPa "
+           "(validation/exact/impedance_match.hpp; plot_sep.py computes the same)")
+    out.append(Check(NAME, label, "largest water peak pressure at the charge surface", p.get("max_gpa"), "GPa", "≤",
+                     bound, p.get("criterion", "below the impedance match"), ref, fmt=".3f", bfmt=".3f",
+                     note=f"median {p['median_gpa']:.3f} GPa, n = {p['particles']}" if "particles" in p else ""))
+    out.append(Check(NAME, label, "largest water peak pressure at the charge surface, over a tenth of the bound",
+                     p.get("max_gpa"), "GPa", "≥", None if bound is None else bound / 10,
+                     "still a strong shock: above a tenth of the impedance match (measured 0.27 of it at dx = 1 mm, "
+                     "where the peak is smeared over 2 h; test_sep_cylinder.cpp)", ref, fmt=".3f", bfmt=".3f"))
+    return out
+
+
+def _mixing(run):
+    with open(run.dir / "diagnostics" / "mixing.csv", newline="") as fh:
+        return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(fh)]
+
+
+def _gas_particles(run):
+    s = summary(run)
+    names = [mat["name"] for mat in sorted(s["materials"], key=lambda mat: mat["index"])]
+    gas = names.index(s["explosives"][0]["material"])
+    with open(run.dir / "snapshots" / "0000.csv", newline="") as fh:
+        return sum(1 for row in csv.DictReader(fh) if int(float(row["mat"])) == gas)
+
+
+def _mixing_checks(label, run, quick):
+    mix = _mixing(run)
+    gas = _gas_particles(run)
+    ref = "the gas–water boundary: the polygon through the interface markers (diagnostics/mixing.csv)"
+    out = []
+    times = [(16e-6, "16 µs (the test's time)")] + ([] if quick else [(mix[-1]["time"], f"{mix[-1]['time'] * 1e6:.0f} µs")])
+    for t, when in times:
+        row = min(mix, key=lambda r: abs(r["time"] - t))
+        out.append(Check(NAME, label, f"water particles inside the gas at {when}", row["mixed_water"], "", "=", 0.0,
+                         "with the interface particles no water particle gets into the gas region "
+                         "(test_sep_cylinder.cpp, at 16 µs)", ref, fmt="g", bfmt="g"))
+        out.append(Check(NAME, label, f"gas particles outside the gas region at {when}, per cent of the gas",
+                         100 * row["mixed_gas"] / gas, "%", "<", 2.0,
+                         "a few gas particles sit on the boundary itself, just outside the polygon, where the "
+                         "expanding end cap stretches the markers apart (measured 9 of 1250 at dx = 1 mm); bound 2 % "
+                         "of the gas (test_sep_cylinder.cpp)", ref, fmt=".2f", bfmt="g",
+                         note=f"{row['mixed_gas']:g} of {gas}"))
+    return out
