@@ -145,6 +145,27 @@ class CellList {
 
   /// Particle indices in cell order (for re-sorting the particle arrays).
   std::span<const Index> order() const { return order_; }
+  /// The binned particles ordered along a Z-order (Morton) curve over the cells, cells
+  /// visited in curve order and particles within a cell by index: neighbouring cells in
+  /// every direction stay close in memory, unlike the rows of order(). For re-sorting the
+  /// particle arrays; `keys` is scratch (no allocation once grown).
+  void curveOrder(std::vector<Index>& out, std::vector<std::uint64_t>& keys) const {
+    keys.resize(n_);
+    for (std::size_t i = 0; i < n_; ++i) {
+      long rem = static_cast<long>(cellOf_[i]);
+      std::uint64_t key = 0;
+      for (int k = 0; k < D; ++k) {
+        const auto c = static_cast<std::uint64_t>(rem % dims_[k]);
+        rem /= dims_[k];
+        for (int b = 0; b < 63 / D; ++b) key |= ((c >> b) & 1u) << (b * D + k);
+      }
+      keys[i] = key;
+    }
+    out.resize(n_);
+    for (std::size_t i = 0; i < n_; ++i) out[i] = static_cast<Index>(i);
+    std::stable_sort(out.begin(), out.end(), [&](Index a, Index b) { return keys[a] < keys[b]; });
+  }
+
   /// Coordinate k of the particles in cell order: sortedPosition(k)[s] = x[k][order()[s]].
   const double* sortedPosition(int k) const { return sortedX_[k].data(); }
   double cellSize() const { return cell_; }

@@ -515,7 +515,8 @@ class Simulation {
     const std::size_t n = P_.nReal;
     P_.resizeState(n);
     binParticles(n);
-    const auto order = cells_.order();
+    cells_.curveOrder(sortOrder_, sortKeys_);
+    const auto& order = sortOrder_;
     // Through one scratch buffer kept across sorts: no allocation once it has grown.
     auto permute = [&](auto& vec) {
       using T = typename std::decay_t<decltype(vec)>::value_type;
@@ -594,7 +595,9 @@ class Simulation {
   double boundaryPower_ = 0.0, boundaryWork_ = 0.0;
   Particles<D> P_;
   CellList<D> cells_;
-  std::vector<double> sortScratch_;  ///< sortByCell's buffer (derived, not state)
+  std::vector<double> sortScratch_;  ///< sortByCell's buffers (derived, not state)
+  std::vector<std::uint32_t> sortOrder_;
+  std::vector<std::uint64_t> sortKeys_;
   LeapFrog<D> integrator_;
   RunCounters counters_;
   double dtFirst_ = 0.0, dtLast_ = 0.0;
