@@ -10,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "io/case.hpp"
+#include "support/case_text.hpp"
 
 namespace undex {
 namespace {
@@ -54,33 +55,16 @@ xmax = "wall"
 )";
 
 /// `text` with the first occurrence of `from` replaced by `to` (which must exist).
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const auto pos = text.find(from);
-  EXPECT_NE(pos, std::string::npos) << "fixture does not contain: " << from;
-  if (pos != std::string::npos) text.replace(pos, from.size(), to);
-  return text;
-}
-
 /// 1-based line of the first occurrence of `needle` in `text`.
-int lineAt(const std::string& text, const std::string& needle, std::size_t from = 0) {
-  const auto pos = text.find(needle, from);
-  EXPECT_NE(pos, std::string::npos) << "text does not contain: " << needle;
-  return 1 +
-         static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
-}
-
 bool contains(const std::string& haystack, const std::string& needle) {
   return haystack.find(needle) != std::string::npos;
 }
 
+using testing::lineAt;
+using testing::replaced;
+
 CaseError errorOf(const std::string& text, const std::vector<std::string>& overrides = {}) {
-  try {
-    readCaseText(text, "sod.toml", overrides);
-  } catch (const CaseError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "expected a CaseError";
-  return CaseError("", -1, "", "");
+  return testing::caseErrorOf(text, "sod.toml", overrides);
 }
 
 TEST(CaseReader, ReadsTheSodCase) {

@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "io/case.hpp"
+#include "support/case_text.hpp"
 
 namespace undex {
 namespace {
@@ -33,21 +34,11 @@ density = 1.0
 pressure = 1.0
 )";
 
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const auto pos = text.find(from);
-  EXPECT_NE(pos, std::string::npos) << "fixture does not contain: " << from;
-  if (pos != std::string::npos) text.replace(pos, from.size(), to);
-  return text;
-}
+using testing::lineAt;
+using testing::replaced;
 
-CaseError errorOf(const std::string& text) {
-  try {
-    readCaseText(text, "gas.toml");
-  } catch (const CaseError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "expected a CaseError";
-  return CaseError("", -1, "", "");
+CaseError errorOf(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  return testing::caseErrorOf(text, "gas.toml", overrides);
 }
 
 TEST(CaseReaderCheckpoint, ReadsBothKeysDefaultsThemToZeroAndRoundTrips) {

@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "io/case.hpp"
+#include "support/case_text.hpp"
 
 namespace undex {
 namespace {
@@ -49,27 +50,11 @@ end = [0.005, 0.03]
 points = 41
 )";
 
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const auto pos = text.find(from);
-  EXPECT_NE(pos, std::string::npos) << "fixture does not contain: " << from;
-  if (pos != std::string::npos) text.replace(pos, from.size(), to);
-  return text;
-}
-
-int lineAt(const std::string& text, const std::string& needle, std::size_t from = 0) {
-  const auto pos = text.find(needle, from);
-  EXPECT_NE(pos, std::string::npos) << "text does not contain: " << needle;
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
-}
+using testing::lineAt;
+using testing::replaced;
 
 CaseError errorOf(const std::string& text, const std::vector<std::string>& overrides = {}) {
-  try {
-    readCaseText(text, "rz.toml", overrides);
-  } catch (const CaseError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "expected a CaseError";
-  return CaseError("", -1, "", "");
+  return testing::caseErrorOf(text, "rz.toml", overrides);
 }
 
 TEST(CaseReaderOutputs, ReadsFormatsRevolveGaugeIntervalAndProbesAndRoundTrips) {
