@@ -83,7 +83,10 @@ Particles<D> waterLattice(std::size_t n, int alpha, std::uint64_t seed = 2024060
 
   CellList<D> cells;
   binLikeTheSimulation(Q, cells);
-  const auto order = cells.order();
+  // In the order Simulation::sortByCell leaves them: along a Z-order curve over the cells.
+  std::vector<std::uint32_t> order;
+  std::vector<std::uint64_t> keys;
+  cells.curveOrder(order, keys);
   Particles<D> P;
   P.resizeState(total);
   for (std::size_t s = 0; s < total; ++s) {
