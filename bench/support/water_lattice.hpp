@@ -87,28 +87,7 @@ Particles<D> waterLattice(std::size_t n, int alpha, std::uint64_t seed = 2024060
   std::vector<std::uint32_t> order;
   std::vector<std::uint64_t> keys;
   cells.curveOrder(order, keys);
-  Particles<D> P;
-  P.resizeState(total);
-  for (std::size_t s = 0; s < total; ++s) {
-    const std::size_t i = order[s];
-    for (int k = 0; k < D; ++k) {
-      P.x[k][s] = Q.x[k][i];
-      P.v[k][s] = Q.v[k][i];
-    }
-    P.m[s] = Q.m[i];
-    P.rho[s] = Q.rho[i];
-    P.e[s] = Q.e[i];
-    P.h[s] = Q.h[i];
-    P.p[s] = Q.p[i];
-    P.c[s] = Q.c[i];
-    P.mat[s] = Q.mat[i];
-    P.id[s] = Q.id[i];
-    P.burn[s] = Q.burn[i];
-    P.tLight[s] = Q.tLight[i];
-  }
-  P.nReal = total;
-  P.resizeDerivatives();
-  return P;
+  return Q.select(order);
 }
 
 /// Right-hand-side options for one material, the paper's water (α = 0.5, β = 2, η = 0.01).

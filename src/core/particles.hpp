@@ -96,6 +96,34 @@ struct Particles {
     burn[to] = burn[from];
     tLight[to] = tLight[from];
   }
+
+  /// A new set holding the state of the particles listed in `slots`, in that order, all
+  /// real (ids copied), with zeroed derivatives.
+  template <class Slots>
+  Particles select(const Slots& slots) const {
+    Particles q;
+    q.resizeState(slots.size());
+    for (std::size_t s = 0; s < slots.size(); ++s) {
+      const auto i = static_cast<std::size_t>(slots[s]);
+      for (int k = 0; k < D; ++k) {
+        q.x[k][s] = x[k][i];
+        q.v[k][s] = v[k][i];
+      }
+      q.m[s] = m[i];
+      q.rho[s] = rho[i];
+      q.e[s] = e[i];
+      q.h[s] = h[i];
+      q.p[s] = p[i];
+      q.c[s] = c[i];
+      q.mat[s] = mat[i];
+      q.id[s] = id[i];
+      q.burn[s] = burn[i];
+      q.tLight[s] = tLight[i];
+    }
+    q.nReal = slots.size();
+    q.resizeDerivatives();
+    return q;
+  }
 };
 
 /// Slots of the real particles listed in their initial order: orderById(P)[id] = slot.

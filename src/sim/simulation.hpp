@@ -316,18 +316,19 @@ class Simulation {
   /// typical h looks at the cells within two of its own and one with a large h (the
   /// expanding products) at more of them, rather than every particle at cells sized for
   /// the largest h; queries without a radius use 2 h_max.
-  void binParticles(std::size_t n) {
-    const auto [hMax, hMean] = smoothingLengthRange();
+  void binParticles(std::size_t n, std::pair<double, double> hRange) {
+    const auto [hMax, hMean] = hRange;
     cells_.build(P_.x, n, kCellPerH * hMean, CubicSpline<D>::kSupport * hMax);
   }
 
   /// Mirror particles, neighbour structure and right-hand side at the current state.
   void evaluate() {
-    const double reach = CubicSpline<D>::kSupport * smoothingLengthRange().first;
+    const auto hRange = smoothingLengthRange();
+    const double reach = CubicSpline<D>::kSupport * hRange.first;
     P_.resizeState(P_.nReal);
     if (piston_) piston_->build(P_, reach);
     walls_.build(P_, reach);
-    binParticles(P_.size());
+    binParticles(P_.size(), hRange);
     const RhsStats st = case_.solver.formulation == Formulation::Mls ? computeRhsMls(P_, cells_, opt_)
                                                                      : computeRhsConservative(P_, cells_, opt_);
     counters_.pairs += st.pairs;
@@ -364,28 +365,8 @@ class Simulation {
     }
     cutCount_ = P_.nReal - keep.size();
     if (cutCount_ == 0) return;
-    Particles<D> Q;
-    Q.resizeState(keep.size());
-    for (std::size_t s = 0; s < keep.size(); ++s) {
-      const std::size_t i = keep[s];
-      for (int k = 0; k < D; ++k) {
-        Q.x[k][s] = P_.x[k][i];
-        Q.v[k][s] = P_.v[k][i];
-      }
-      Q.m[s] = P_.m[i];
-      Q.rho[s] = P_.rho[i];
-      Q.e[s] = P_.e[i];
-      Q.h[s] = P_.h[i];
-      Q.p[s] = P_.p[i];
-      Q.c[s] = P_.c[i];
-      Q.mat[s] = P_.mat[i];
-      Q.id[s] = static_cast<std::int64_t>(s);
-      Q.burn[s] = P_.burn[i];
-      Q.tLight[s] = P_.tLight[i];
-    }
-    Q.nReal = keep.size();
-    Q.resizeDerivatives();
-    P_ = std::move(Q);
+    P_ = P_.select(keep);
+    for (std::size_t s = 0; s < P_.nReal; ++s) P_.id[s] = static_cast<std::int64_t>(s);  // ids stay 0..n-1
   }
 
   /// Lay the interface markers on the faces of the explosives' regions that face another
@@ -514,7 +495,7 @@ class Simulation {
   void sortByCell() {
     const std::size_t n = P_.nReal;
     P_.resizeState(n);
-    binParticles(n);
+    binParticles(n, smoothingLengthRange());
     cells_.curveOrder(sortOrder_, sortKeys_);
     const auto& order = sortOrder_;
     // Through one scratch buffer kept across sorts: no allocation once it has grown.
