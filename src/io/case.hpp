@@ -77,9 +77,20 @@ struct ParticlesSpec {
 };
 
 enum class Formulation {
-  Mls,           ///< the paper's MLS form, Eq. 6 with DESIGN's signs
-  Conservative,  ///< standard SPH with symmetric pair forces
+  Mls,              ///< the paper's MLS form, Eq. 6 with DESIGN's signs
+  Conservative,     ///< standard SPH with symmetric pair forces
+  MlsConservative,  ///< Eq. 6's pair terms on an antisymmetrised MLS gradient
 };
+
+/// The case-file name of a formulation ("mls", "conservative", "mls_conservative").
+inline const char* formulationName(Formulation f) {
+  switch (f) {
+    case Formulation::Mls: return "mls";
+    case Formulation::Conservative: return "conservative";
+    case Formulation::MlsConservative: return "mls_conservative";
+  }
+  return "mls";
+}
 
 struct SolverSpec {
   Formulation formulation = Formulation::Mls;

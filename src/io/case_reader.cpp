@@ -181,8 +181,9 @@ SolverSpec readSolver(const TableReader& root) {
   const auto s = root.optionalTable("solver");
   if (!s) return spec;
   s->allowOnly({"formulation", "mls_condition_limit"});
-  const std::string formulation = s->choice("formulation", {"mls", "conservative"}, "mls");
-  spec.formulation = formulation == "mls" ? Formulation::Mls : Formulation::Conservative;
+  const std::string formulation = s->choice("formulation", {"mls", "conservative", "mls_conservative"}, "mls");
+  for (const auto f : {Formulation::Mls, Formulation::Conservative, Formulation::MlsConservative})
+    if (formulation == formulationName(f)) spec.formulation = f;
   spec.mlsConditionLimit =
       s->number("mls_condition_limit", spec.mlsConditionLimit, Range::above(1.0));
   return spec;

@@ -126,7 +126,7 @@ std::string resolvedCaseToml(const CaseSpec& c) {
   root.insert("particles", std::move(particles));
 
   toml::table solver;
-  solver.insert("formulation", c.solver.formulation == Formulation::Mls ? "mls" : "conservative");
+  solver.insert("formulation", formulationName(c.solver.formulation));
   solver.insert("mls_condition_limit", c.solver.mlsConditionLimit);
   root.insert("solver", std::move(solver));
 

@@ -91,41 +91,39 @@ class CellList {
   /// of cells, so a caller can sweep each run as a flat loop.
   template <class F>
   void forEachCandidateRun(const Vec<D>& p, double radius, F&& f) const {
-    if (n_ == 0) return;
-    // A hair wider than asked, so that rounding in the cell arithmetic never drops a
-    // particle the caller's own distance test would keep.
-    const double R = radius * (1.0 + 1e-12) + pad_;
-    std::array<long, D> from, to;
-    for (int k = 0; k < D; ++k) {
-      const double a = (p[k] - R - lo_[k]) * invCell_, b = (p[k] + R - lo_[k]) * invCell_;
-      if (!(b >= 0.0) || !(a < static_cast<double>(dims_[k]))) return;  // the ball misses the grid
-      from[k] = a <= 0.0 ? 0 : static_cast<long>(a);
-      to[k] = b >= static_cast<double>(dims_[k] - 1) ? dims_[k] - 1 : static_cast<long>(b);
-    }
-    const double R2 = R * R;
     const Index* base = order_.data();
-    if constexpr (D == 1) {
-      f(base + cellStart_[from[0]], base + cellStart_[to[0] + 1]);
-    } else if constexpr (D == 2) {
-      for (long cy = from[1]; cy <= to[1]; ++cy) {
-        const double dy = slabDistance(p[1], 1, cy);
-        const auto [x0, x1] = rowRange(p[0], R2 - dy * dy);
-        if (x0 > x1) continue;
-        const long row = cy * dims_[0];
-        f(base + cellStart_[row + x0], base + cellStart_[row + x1 + 1]);
+    forEachCellRun(p, radius, [&](long c0, long c1) { f(base + cellStart_[c0], base + cellStart_[c1 + 1]); });
+  }
+
+  /// For every binned particle i, the largest values[j] over the particles j in the cells
+  /// that meet the ball of radius `radius` + half a cell diagonal about the centre of i's
+  /// cell: a bound on values[j] for every j within `radius` of x_i (e.g. the largest h a
+  /// particle can meet). Computed once per cell; `cellMax` and `nearMax` are scratch.
+  void maxNearby(const std::vector<double>& values, double radius, std::vector<double>& out,
+                 std::vector<double>& cellMax, std::vector<double>& nearMax) const {
+    const std::size_t nCells = cellStart_.size() - 1;
+    cellMax.assign(nCells, 0.0);
+    for (std::size_t i = 0; i < n_; ++i) cellMax[cellOf_[i]] = std::max(cellMax[cellOf_[i]], values[i]);
+    nearMax.assign(nCells, 0.0);
+    const double reach = radius + 0.5 * std::sqrt(static_cast<double>(D)) * cell_;
+    const auto lc = static_cast<long>(nCells);
+#pragma omp parallel for schedule(static) if (lc > kParallelThreshold)
+    for (long c = 0; c < lc; ++c) {
+      if (cellStart_[static_cast<std::size_t>(c) + 1] == cellStart_[static_cast<std::size_t>(c)]) continue;  // empty
+      Vec<D> centre;
+      long rem = c;
+      for (int k = 0; k < D; ++k) {
+        centre[k] = lo_[k] + (static_cast<double>(rem % dims_[k]) + 0.5) * cell_;
+        rem /= dims_[k];
       }
-    } else {
-      for (long cz = from[2]; cz <= to[2]; ++cz) {
-        const double dz = slabDistance(p[2], 2, cz);
-        for (long cy = from[1]; cy <= to[1]; ++cy) {
-          const double dy = slabDistance(p[1], 1, cy);
-          const auto [x0, x1] = rowRange(p[0], R2 - dz * dz - dy * dy);
-          if (x0 > x1) continue;
-          const long row = (cz * dims_[1] + cy) * dims_[0];
-          f(base + cellStart_[row + x0], base + cellStart_[row + x1 + 1]);
-        }
-      }
+      double m = 0.0;
+      forEachCellRun(centre, reach, [&](long c0, long c1) {
+        for (long d = c0; d <= c1; ++d) m = std::max(m, cellMax[static_cast<std::size_t>(d)]);
+      });
+      nearMax[static_cast<std::size_t>(c)] = m;
     }
+    out.resize(n_);
+    for (std::size_t i = 0; i < n_; ++i) out[i] = nearMax[cellOf_[i]];
   }
 
   /// Calls f(j) for every binned particle j in the cells that meet the ball of radius
@@ -173,6 +171,46 @@ class CellList {
   std::size_t size() const { return n_; }
 
  private:
+  /// Calls g(c0, c1) for each row of cells [c0, c1] (linear cell indices, contiguous in
+  /// memory) that meets the ball of radius `radius` about p.
+  template <class G>
+  void forEachCellRun(const Vec<D>& p, double radius, G&& g) const {
+    if (n_ == 0) return;
+    // A hair wider than asked, so that rounding in the cell arithmetic never drops a
+    // particle the caller's own distance test would keep.
+    const double R = radius * (1.0 + 1e-12) + pad_;
+    std::array<long, D> from, to;
+    for (int k = 0; k < D; ++k) {
+      const double a = (p[k] - R - lo_[k]) * invCell_, b = (p[k] + R - lo_[k]) * invCell_;
+      if (!(b >= 0.0) || !(a < static_cast<double>(dims_[k]))) return;  // the ball misses the grid
+      from[k] = a <= 0.0 ? 0 : static_cast<long>(a);
+      to[k] = b >= static_cast<double>(dims_[k] - 1) ? dims_[k] - 1 : static_cast<long>(b);
+    }
+    const double R2 = R * R;
+    if constexpr (D == 1) {
+      g(from[0], to[0]);
+    } else if constexpr (D == 2) {
+      for (long cy = from[1]; cy <= to[1]; ++cy) {
+        const double dy = slabDistance(p[1], 1, cy);
+        const auto [x0, x1] = rowRange(p[0], R2 - dy * dy);
+        if (x0 > x1) continue;
+        const long row = cy * dims_[0];
+        g(row + x0, row + x1);
+      }
+    } else {
+      for (long cz = from[2]; cz <= to[2]; ++cz) {
+        const double dz = slabDistance(p[2], 2, cz);
+        for (long cy = from[1]; cy <= to[1]; ++cy) {
+          const double dy = slabDistance(p[1], 1, cy);
+          const auto [x0, x1] = rowRange(p[0], R2 - dz * dz - dy * dy);
+          if (x0 > x1) continue;
+          const long row = (cz * dims_[1] + cy) * dims_[0];
+          g(row + x0, row + x1);
+        }
+      }
+    }
+  }
+
   std::array<long, D> cellCoords(const Vec<D>& p) const {
     std::array<long, D> c;
     for (int k = 0; k < D; ++k) {

@@ -115,7 +115,7 @@ std::string infoTyped(const CaseSpec& c) {
                    bytesPerParticle<D>());
   s += fmt::format("first dt    {:.4e} s  (~{:.0f} steps to t = {:g} s at that step)\n", sim.firstTimeStep(),
                    (c.time.end - c.time.start) / sim.firstTimeStep(), c.time.end);
-  s += fmt::format("formulation {}\n", c.solver.formulation == Formulation::Mls ? "mls" : "conservative");
+  s += fmt::format("formulation {}\n", formulationName(c.solver.formulation));
   s += timeEstimate(sim, c);
   for (const auto& x : sim.explosives()) {
     s += fmt::format("explosive   {}: C-J state from its JWL constants: D = {:.1f} m/s, P_CJ = {:.4g} GPa, "
@@ -191,7 +191,7 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
   else
     log << fmt::format("undex {} — case {} ({})\n", kVersion, c.name, c.source);
   log << fmt::format("geometry {}, {} particles, {} threads, formulation {}\n", geometryName(c.geometry.type),
-                     sim.particles().nReal, threads, c.solver.formulation == Formulation::Mls ? "mls" : "conservative");
+                     sim.particles().nReal, threads, formulationName(c.solver.formulation));
   if (!restart) log << fmt::format("first dt {:.4e} s\n", sim.firstTimeStep());
 
   SnapshotOutputs snaps(o.outDir, c, !sim.explosives().empty());
@@ -327,7 +327,7 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
   j["case_file"] = c.source;
   j["geometry"] = geometryName(c.geometry.type);
   j["dimension"] = D;
-  j["formulation"] = c.solver.formulation == Formulation::Mls ? "mls" : "conservative";
+  j["formulation"] = formulationName(c.solver.formulation);
   j["particles"] = sim.particles().nReal;
   j["threads"] = threads;
   j["steps"] = cnt.steps;

@@ -26,6 +26,7 @@
 #include "neighbors/cell_list.hpp"
 #include "physics/rhs_conservative.hpp"
 #include "physics/rhs_mls.hpp"
+#include "physics/rhs_mls_conservative.hpp"
 #include "sim/explosives.hpp"
 #include "sim/initial_conditions.hpp"
 
@@ -324,13 +325,20 @@ class Simulation {
   /// Mirror particles, neighbour structure and right-hand side at the current state.
   void evaluate() {
     const auto hRange = smoothingLengthRange();
-    const double reach = CubicSpline<D>::kSupport * hRange.first;
+    // The conservative MLS form needs the moment matrices of the mirrors within 2 h_max of
+    // a wall, so their own supports (another 2 h_max) must be filled too.
+    const bool mirrorsNeedSupport = case_.solver.formulation == Formulation::MlsConservative;
+    const double reach = (mirrorsNeedSupport ? 2.0 : 1.0) * CubicSpline<D>::kSupport * hRange.first;
     P_.resizeState(P_.nReal);
     if (piston_) piston_->build(P_, reach);
     walls_.build(P_, reach);
     binParticles(P_.size(), hRange);
-    const RhsStats st = case_.solver.formulation == Formulation::Mls ? computeRhsMls(P_, cells_, opt_)
-                                                                     : computeRhsConservative(P_, cells_, opt_);
+    RhsStats st;
+    switch (case_.solver.formulation) {
+      case Formulation::Mls: st = computeRhsMls(P_, cells_, opt_); break;
+      case Formulation::Conservative: st = computeRhsConservative(P_, cells_, opt_); break;
+      case Formulation::MlsConservative: st = conservativeMls_.compute(P_, cells_, opt_); break;
+    }
     counters_.pairs += st.pairs;
     counters_.fallbacks += st.fallbacks;
     if (!layer_.empty()) layer_.addForce(P_);
@@ -576,6 +584,7 @@ class Simulation {
   double boundaryPower_ = 0.0, boundaryWork_ = 0.0;
   Particles<D> P_;
   CellList<D> cells_;
+  ConservativeMlsRhs<D> conservativeMls_;  ///< its scratch (gradient rows per particle)
   std::vector<double> sortScratch_;  ///< sortByCell's buffers (derived, not state)
   std::vector<std::uint32_t> sortOrder_;
   std::vector<std::uint64_t> sortKeys_;

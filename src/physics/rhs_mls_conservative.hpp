@@ -1,0 +1,321 @@
+// The MLS right-hand side made conservative: the paper's pair terms (Eq. 6) on an
+// antisymmetrised MLS gradient, so that momentum and total energy are conserved pair by
+// pair, as in standard SPH, while the density rate keeps the paper's linear-exact MLS
+// divergence.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "core/parallel.hpp"
+#include "core/particles.hpp"
+#include "kernel/cubic_spline.hpp"
+#include "mls/moment_matrix.hpp"
+#include "neighbors/cell_list.hpp"
+#include "physics/mls_pair_sums.hpp"
+#include "physics/rhs_mls.hpp"
+#include "physics/rhs_options.hpp"
+#include "physics/viscosity.hpp"
+
+namespace undex {
+
+/// The conservative MLS form. With V_i = m_i/ρ_i and g_i(j) = ∇φ_j(x_i) the MLS shape
+/// gradient of particle i (DESIGN §2; the kernel gradient when M_i is ill-conditioned),
+/// the pair vector
+///   A_ij = ½ (V_i g_i(j) − V_j g_j(i))            (A_ji = −A_ij)
+/// replaces V_i g_i(j) of the paper's Eq. 6, f_ij = −(p_i + p_j) + Π_ij:
+///   m_i v̇_i = Σ_j f_ij A_ij + H_i ê_r
+///   m_i ė_i = ½ Σ_j f_ij (v_j − v_i)·A_ij − v_r,i H_i
+///   ρ̇_i = −ρ_i Σ_j (v_j − v_i)·g_i(j) − α ρ_i v_r,i / r_i       (the paper's, unchanged)
+/// Where the volumes are equal and the MLS gradients antisymmetric (a uniform lattice)
+/// this is the paper's form; elsewhere A_ij is the nearest antisymmetric operator, so
+/// the pair forces obey Newton's third law and their work is exactly what the internal
+/// energies gain: Σ m (e + v²/2) is conserved by the semi-discrete equations, and so the
+/// jump conditions across a shock or a detonation front are the right ones (a
+/// non-conservative form converges to wrong shock speeds: Hou & LeFloch 1994, Math.
+/// Comp. 62:497). The transposed half −V_j g_j(i) is only zeroth-order consistent: in
+/// curvilinear geometry, with V = A g(r) (A the in-plane area, g = 2πr or 4πr²) and
+/// Σ_j V_j g_j(i) ≈ −A_i ∇g, the pair forces sum to −V_i ∇p − p_i A_i ∇g: the hoop
+/// term H_i = α p_i V_i / r_i (= p_i A_i ∂g/∂r) removes the second part, and the energy
+/// equation takes its work, −v_r H = −α p_i V_i v_r / r_i, the continuum hoop work, so the
+/// total stays conserved exactly. Within kAxisZone h of the axis that estimate fails (the
+/// mirrors' volumes follow 2π|r|, which has a kink on the axis, and the net force would
+/// push particles off it), so there H_i = 2 p_i Σ_j A_ij·ê_r, the exact discrete
+/// counterpart: uniform pressure exerts no radial force at all. It is not used
+/// everywhere because at a free surface it would also cancel the genuine surface force
+/// and turn its work into heat (seen at the open edge of the Noh cylinder).
+///
+/// Two passes: the moment matrix of every particle (mirrors too, since j's gradient
+/// rows enter A_ij), then the pair sums over every j with |x_ij| < 2 max(h_i, h_j).
+template <int D>
+class ConservativeMlsRhs {
+ public:
+  static constexpr int kRow = D * (D + 1);
+  /// Below r = kAxisZone · h the hoop force is the exact discrete one (see above): the
+  /// axis mirrors reach 2 h, and their own supports another 2 h.
+  static constexpr double kAxisZone = 4.0;
+
+  /// Take the general (one pair at a time) path for every particle: for the tests.
+  void useGeneralPathOnly(bool on) { generalOnly_ = on; }
+
+  RhsStats compute(Particles<D>& P, const CellList<D>& cells, const RhsOptions& opt) {
+    const std::size_t n = P.size();
+    rows_.resize(n * kRow);
+    ill_.resize(n);
+    volume_.resize(n);
+    planeVolume_.resize(n);
+    std::size_t fallbacks = 0, pairs = 0;
+    const auto ln = static_cast<long>(n), nReal = static_cast<long>(P.nReal);
+#pragma omp parallel for schedule(dynamic, 256) if (ln > kParallelThreshold)
+    for (long k = 0; k < ln; ++k) gradientRowsOf(P, cells, opt, static_cast<std::size_t>(k));
+    // The largest h each particle can meet within 2 h_max: its pairs reach no further than
+    // 2 max(h_i, that), which keeps the water's sweeps small beside the expanded products.
+    cells.maxNearby(P.h, cells.defaultRadius(), hNear_, cellMax_, nearMax_);
+    const ViscosityPairs visc(opt.viscosity);
+#pragma omp parallel for schedule(dynamic, 256) reduction(+ : pairs, fallbacks) if (nReal > kParallelThreshold)
+    for (long i = 0; i < nReal; ++i) {
+      pairs += pairSums(P, cells, opt, visc, static_cast<std::size_t>(i));
+      fallbacks += P.fallback[static_cast<std::size_t>(i)];
+    }
+    return RhsStats{pairs, fallbacks};
+  }
+
+ private:
+  /// Pass 1: M_k over the neighbours within 2 h_k, inverted; its gradient rows G_k
+  /// (∇φ_j(x_k) = w_kj G_k q_j) or, when ill-conditioned, the flag for the kernel gradient.
+  void gradientRowsOf(const Particles<D>& P, const CellList<D>& cells, const RhsOptions& opt, std::size_t k) {
+    using Kernel = CubicSpline<D>;
+    const Vec<D> xk = P.position(k);
+    const double invH = 1.0 / P.h[k];
+    const double radius = Kernel::kSupport * P.h[k], supp2 = radius * radius;
+    MomentMatrix<D> mm;
+    detail::NeighbourCache<D> nb;
+    cells.forEachCandidateRun(xk, radius, [&](const std::uint32_t* first, const std::uint32_t* last) {
+      nb.keepWithin(cells, xk, supp2, first, last);
+    });
+    if (!nb.overflow) {
+      nb.weighAndSumMoments(invH, mm);
+    } else {
+      cells.forEachCandidate(xk, radius, [&](std::uint32_t j) {
+        Vec<D> dx;
+        for (int a = 0; a < D; ++a) dx[a] = P.x[a][j] - xk[a];
+        const double r2 = norm2(dx);
+        if (r2 < supp2) mm.add(invH * dx, Kernel::shape(std::sqrt(r2) * invH));
+      });
+    }
+    const double cond = mm.invert();
+    ill_[k] = cond <= opt.conditionLimit ? 0 : 1;
+    const auto G = mm.gradientRows(invH);
+    for (int a = 0; a < D; ++a)
+      for (int b = 0; b <= D; ++b) rows_[k * kRow + a * (D + 1) + b] = G[a][b];
+    volume_[k] = P.m[k] / P.rho[k];
+    planeVolume_[k] = detail::planeVolume(P, k, opt.alpha);
+  }
+
+  /// g_k(j) = ∇φ_j(x_k) for the pair at s = x_j − x_k, r = |s| (zero outside 2 h_k).
+  Vec<D> shapeGradient(const Particles<D>& P, std::size_t k, std::size_t j, const Vec<D>& s, double r) const {
+    using Kernel = CubicSpline<D>;
+    Vec<D> g{};
+    const double h = P.h[k];
+    if (r >= Kernel::kSupport * h) return g;
+    if (ill_[k] != 0) return (-planeVolume_[j] * Kernel::gradFactor(r, h)) * s;
+    const double invH = 1.0 / h;
+    const double w = Kernel::shape(r * invH);
+    const double* G = &rows_[k * kRow];
+    for (int a = 0; a < D; ++a) {
+      double v = G[a * (D + 1)];
+      for (int b = 0; b < D; ++b) v += G[a * (D + 1) + b + 1] * (s[b] * invH);
+      g[a] = v * w;
+    }
+    return g;
+  }
+
+  /// Pass 2 for real particle i: the candidates within 2 hNear_i cached on the stack and
+  /// summed by one flat loop; a particle with too many candidates, or a neighbour on the
+  /// kernel-gradient fallback, takes the general path.
+  std::size_t pairSums(Particles<D>& P, const CellList<D>& cells, const RhsOptions& opt, const ViscosityPairs& visc,
+                       std::size_t i) const {
+    using Kernel = CubicSpline<D>;
+    const Vec<D> xi = P.position(i);
+    const double reach = Kernel::kSupport * hNear_[i];
+    detail::NeighbourCache<D> nb;
+    cells.forEachCandidateRun(xi, reach, [&](const std::uint32_t* first, const std::uint32_t* last) {
+      nb.keepWithin(cells, xi, reach * reach, first, last);
+    });
+    bool simple = !generalOnly_ && !nb.overflow && ill_[i] == 0;
+    for (int c = 0; simple && c < nb.count; ++c) simple = ill_[nb.j[c]] == 0;
+    if (!simple) return pairSumsGeneral(P, cells, opt, visc, i);
+    return pairSumsCached(P, opt, visc, i, nb);
+  }
+
+  /// The pair sums over the cached candidates of i (which include i itself, whose
+  /// A_ii = 0 adds nothing): gather the neighbours' fields and gradient rows, then one
+  /// branch-free loop. Same formulas as pairSumsGeneral.
+  std::size_t pairSumsCached(Particles<D>& P, const RhsOptions& opt, const ViscosityPairs& visc, std::size_t i,
+                             const detail::NeighbourCache<D>& nb) const {
+    constexpr int kCap = detail::NeighbourCache<D>::kCapacity;
+    constexpr int kSupp = 2;  // CubicSpline support in units of h
+    const int n = nb.count;
+    alignas(64) double vj[D][kCap], gr[kRow][kCap], pj[kCap], rhoj[kCap], cj[kCap], hj[kCap], volj[kCap];
+    alignas(64) double alpha[kCap], beta[kCap], eta[kCap], mirror[kCap];
+    const std::size_t nReal = P.nReal;
+    const int mi = P.mat[i];
+    for (int c = 0; c < n; ++c) {
+      const std::uint32_t j = nb.j[c];
+      for (int k = 0; k < D; ++k) vj[k][c] = P.v[k][j];
+      for (int r = 0; r < kRow; ++r) gr[r][c] = rows_[j * kRow + r];
+      pj[c] = P.p[j];
+      rhoj[c] = P.rho[j];
+      cj[c] = P.c[j];
+      hj[c] = P.h[j];
+      volj[c] = volume_[j];
+      const auto& cf = visc(mi, P.mat[j]);
+      alpha[c] = cf.alpha;
+      beta[c] = cf.beta;
+      eta[c] = cf.eta;
+      mirror[c] = j >= nReal ? 1.0 : 0.0;
+    }
+    const double* Gi = &rows_[i * kRow];
+    double vi[D];
+    for (int k = 0; k < D; ++k) vi[k] = P.v[k][i];
+    const double hi = P.h[i], invHi = 1.0 / hi, pi = P.p[i], rhoi = P.rho[i], ci = P.c[i], Vi = volume_[i];
+    double f0 = 0, f1 = 0, f2 = 0, a0 = 0, a1 = 0, a2 = 0;  // Σ f A, Σ A (scalar sums for the vectoriser)
+    double sWork = 0, sDiv = 0, sDvr = 0, sBnd = 0, sMu = 0, sPairs = 0;
+#pragma omp simd reduction(+ : f0, f1, f2, a0, a1, a2, sWork, sDiv, sDvr, sBnd, sPairs) reduction(max : sMu)
+    for (int c = 0; c < n; ++c) {
+      const double r2 = nb.r2[c];
+      const double r = std::sqrt(r2);
+      const double invHj = 1.0 / hj[c];
+      // w(q) of the cubic spline, 0 beyond q = 2 (CubicSpline<D>::shape written out).
+      const double qi = r * invHi, ti = 2.0 - qi;
+      const double wi = qi < 1.0 ? 1.0 - 1.5 * qi * qi + 0.75 * qi * qi * qi : (qi < kSupp ? 0.25 * ti * ti * ti : 0.0);
+      const double qj = r * invHj, tj = 2.0 - qj;
+      const double wj = qj < 1.0 ? 1.0 - 1.5 * qj * qj + 0.75 * qj * qj * qj : (qj < kSupp ? 0.25 * tj * tj * tj : 0.0);
+      double s[D], dv[D], gi[D], A[D];
+      for (int k = 0; k < D; ++k) {
+        s[k] = nb.dx[k][c];
+        dv[k] = vj[k][c] - vi[k];
+      }
+      // g_i(j) = w_i G_i [1, s/h_i], g_j(i) = w_j G_j [1, −s/h_j]; A = ½ (V_i g_i − V_j g_j).
+      for (int k = 0; k < D; ++k) {
+        double gik = Gi[k * (D + 1)], gjk = gr[k * (D + 1)][c];
+        for (int b = 0; b < D; ++b) {
+          gik += Gi[k * (D + 1) + b + 1] * (s[b] * invHi);
+          gjk -= gr[k * (D + 1) + b + 1][c] * (s[b] * invHj);
+        }
+        gi[k] = gik * wi;
+        A[k] = 0.5 * (Vi * gi[k] - volj[c] * gjk * wj);
+      }
+      double vDotX = 0.0, dvA = 0.0, dvg = 0.0, viA = 0.0;
+      for (int k = 0; k < D; ++k) {
+        vDotX += dv[k] * s[k];
+        dvA += dv[k] * A[k];
+        dvg += dv[k] * gi[k];
+        viA += vi[k] * A[k];
+      }
+      const double hBar = 0.5 * (hi + hj[c]);
+      const double mu = hBar * std::min(vDotX, 0.0) / (r2 + eta[c] * hBar * hBar);  // 0 when receding
+      const double absMu = std::fabs(mu);
+      // Pairs beyond both supports have A = 0; they still count nothing below.
+      const double inside = (qi < kSupp || qj < kSupp) && r2 > 0.0 ? 1.0 : 0.0;
+      const double f = -(pi + pj[c]) + 0.5 * (rhoi + rhoj[c]) * mu * (alpha[c] * 0.5 * (ci + cj[c]) + beta[c] * absMu);
+      f0 += f * A[0];
+      a0 += A[0];
+      if constexpr (D > 1) {
+        f1 += f * A[D > 1 ? 1 : 0];
+        a1 += A[D > 1 ? 1 : 0];
+      }
+      if constexpr (D > 2) {
+        f2 += f * A[D > 2 ? 2 : 0];
+        a2 += A[D > 2 ? 2 : 0];
+      }
+      sWork += 0.5 * f * dvA;
+      sDiv += dvg;
+      sDvr += dv[0] * gi[0];
+      sBnd += mirror[c] * (0.5 * f * (2.0 * viA + dvA));
+      sMu = std::max(sMu, inside * absMu);
+      sPairs += inside;
+    }
+    const double force[3] = {f0, f1, f2}, sumA[3] = {a0, a1, a2};
+    return finish(P, opt, i, force, sumA, sWork, sDiv, sDvr, sBnd, sMu, static_cast<std::size_t>(sPairs));
+  }
+
+  /// ρ̇, v̇, ė, ḣ of i from its sums (the hoop terms added here).
+  template <class V>
+  std::size_t finish(Particles<D>& P, const RhsOptions& opt, std::size_t i, const V& force, const V& sumA, double work,
+                     double divV, double dvrdr, double boundary, double maxMu, std::size_t pairs) const {
+    const double hi = P.h[i], pi = P.p[i], rhoi = P.rho[i], vr = P.v[0][i];
+    double hoop = 0.0, hoopForce = 0.0;
+    if (opt.alpha > 0) {
+      const double rr = P.x[0][i];
+      hoop = rr > opt.axisEpsilon * hi ? vr / rr : dvrdr;
+      hoopForce = rr < kAxisZone * hi ? 2.0 * pi * sumA[0] : opt.alpha * pi * P.m[i] / (rhoi * rr);
+    }
+    const double mi = P.m[i];
+    P.drho[i] = -rhoi * (divV + opt.alpha * hoop);
+    for (int k = 0; k < D; ++k) P.a[k][i] = force[k] / mi;
+    P.a[0][i] += hoopForce / mi;
+    P.de[i] = (work - vr * hoopForce) / mi;
+    P.dh[i] = hi / D * divV;
+    P.maxMu[i] = maxMu;
+    P.boundaryPower[i] = boundary;
+    P.fallback[i] = ill_[i];
+    return pairs;
+  }
+
+  /// Pass 2, the general path: every candidate swept again, shape gradients one by one.
+  std::size_t pairSumsGeneral(Particles<D>& P, const CellList<D>& cells, const RhsOptions& opt,
+                              const ViscosityPairs& visc, std::size_t i) const {
+    using Kernel = CubicSpline<D>;
+    const Vec<D> xi = P.position(i);
+    const Vec<D> vi = P.velocity(i);
+    const double hi = P.h[i];
+    const double Vi = volume_[i];
+    const std::size_t nReal = P.nReal;
+    const double kSupp = Kernel::kSupport;
+    Vec<D> force{};        // Σ f_ij A_ij
+    Vec<D> sumA{};         // Σ A_ij
+    double work = 0.0;     // ½ Σ f_ij (v_j − v_i)·A_ij
+    double divV = 0.0;     // Σ (v_j − v_i)·g_i(j)
+    double dvrdr = 0.0;    // Σ (v_j − v_i)_r ∂φ_j/∂r
+    double boundary = 0.0; // Σ_{mirror j} ½ f_ij (v_i + v_j)·A_ij
+    double maxMu = 0.0;
+    std::size_t pairs = 0;
+    // Every j within 2 max(h_i, h_j) ≤ 2 hNear_i.
+    cells.forEachCandidate(xi, kSupp * hNear_[i], [&](std::uint32_t j) {
+      if (j == i) return;
+      Vec<D> s, dv;
+      detail::pairDeltas(P, j, xi, vi, s, dv);
+      const double r2 = norm2(s);
+      const double reach = kSupp * std::max(hi, P.h[j]);
+      if (r2 >= reach * reach) return;
+      const double r = std::sqrt(r2);
+      ++pairs;
+      const Vec<D> gi = shapeGradient(P, i, j, s, r);
+      const Vec<D> gj = shapeGradient(P, j, i, -1.0 * s, r);
+      const Vec<D> A = 0.5 * (Vi * gi - volume_[j] * gj);
+      double mu = 0.0;
+      const double f = detail::pairStress(P, visc, i, j, s, dv, r2, mu);
+      maxMu = std::max(maxMu, std::fabs(mu));
+      const double dvA = dot(dv, A);
+      force += f * A;
+      sumA += A;
+      work += 0.5 * f * dvA;
+      divV += dot(dv, gi);
+      dvrdr += dv[0] * gi[0];
+      if (j >= nReal) boundary += 0.5 * f * (2.0 * dot(vi, A) + dvA);
+    });
+    return finish(P, opt, i, force, sumA, work, divV, dvrdr, boundary, maxMu, pairs);
+  }
+
+  std::vector<double> rows_;           ///< G_k, D × (D + 1) per particle
+  std::vector<std::uint8_t> ill_;      ///< 1: particle k uses the kernel gradient
+  std::vector<double> volume_;         ///< V_k = m_k/ρ_k
+  std::vector<double> planeVolume_;    ///< the fallback's in-plane volume
+  std::vector<double> hNear_;          ///< the largest h within 2 h_max of each particle
+  std::vector<double> cellMax_, nearMax_;  ///< scratch of CellList::maxNearby
+  bool generalOnly_ = false;
+};
+
+}  // namespace undex
