@@ -47,16 +47,22 @@ class Check:
     fmt: str = ".4g"
     bfmt: str | None = None  # the bound's format (default fmt)
     note: str = ""  # e.g. the exact value the relative error is taken against
+    # A failure that is a documented property of a formulation, not a defect of the code
+    # (the paper's MLS form is not conservative): the check still has its bound and shows
+    # as "known FAIL" with this explanation; it passes if the number comes within the bound.
+    known: str = ""
 
     @property
     def status(self):
         if self.op is None:
             return "reported"
         if self.measured is None or (isinstance(self.measured, float) and math.isnan(self.measured)):
-            return "FAIL"
+            return "FAIL"  # not measured is never a known failure
         if self.op == "is":
-            return "pass" if self.measured is self.bound else "FAIL"
-        return "pass" if OPS[self.op](self.measured, self.bound) else "FAIL"
+            ok = self.measured is self.bound
+        else:
+            ok = OPS[self.op](self.measured, self.bound)
+        return "pass" if ok else ("known" if self.known else "FAIL")
 
     def text(self, value, fmt=None):
         if value is None:
@@ -83,7 +89,7 @@ class Check:
     def as_dict(self):
         return {"case": self.case, "run": self.run, "quantity": self.quantity, "measured": self.measured,
                 "unit": self.unit, "comparison": self.op, "bound": self.bound, "status": self.status,
-                "reason": self.reason, "reference": self.reference, "note": self.note}
+                "reason": self.reason, "reference": self.reference, "note": self.note, "known": self.known}
 
 
 @dataclass

@@ -5,7 +5,7 @@ import os
 
 
 def counts(checks):
-    out = {"checks": len(checks), "pass": 0, "FAIL": 0, "reported": 0}
+    out = {"checks": len(checks), "pass": 0, "FAIL": 0, "known": 0, "reported": 0}
     for c in checks:
         out[c.status] += 1
     return out
@@ -41,8 +41,9 @@ def markdown(header, sections, failures, base, root):
            f"| command | `{header['command']}` ({header['mode']}) |"]
     if header.get("reused"):
         out.append("| runs | **reused** from an earlier validation (`--reuse-runs`): the wall time is not the runs' |")
-    out += ["", f"**{n['checks']} checks: {n['pass']} pass, {n['FAIL']} fail, {n['reported']} reported** "
-            "(a reported quantity has no bound).", ""]
+    out += ["", f"**{n['checks']} checks: {n['pass']} pass, {n['FAIL']} fail, {n['known']} known failures, "
+            f"{n['reported']} reported** (a reported quantity has no bound; a known failure misses its bound for "
+            "a documented property of a formulation, explained in its note).", ""]
     failed = [c for c in all_checks if c.status == "FAIL"]
     if failed:
         out.append("Failing checks:")
@@ -50,17 +51,25 @@ def markdown(header, sections, failures, base, root):
         for c in failed:
             out.append(f"- {c.case} — {c.run}: {c.quantity} = {c.measured_text()} (bound {c.bound_text()})")
         out.append("")
+    known = [c for c in all_checks if c.status == "known"]
+    if known:
+        out.append("Known failures (the formulation's, not the code's; each note says why):")
+        out.append("")
+        for c in known:
+            out.append(f"- {c.case} — {c.run}: {c.quantity} = {c.measured_text()} (bound {c.bound_text()}): "
+                       f"{c.known}")
+        out.append("")
     if failures:
         out.append("Runs or scripts that broke:")
         out.append("")
         out += [f"- {what}: {msg}" for what, msg in failures]
         out.append("")
-    out.append("| case | checks | pass | fail | reported | wall time |")
-    out.append("|---|---|---|---|---|---|")
+    out.append("| case | checks | pass | fail | known | reported | wall time |")
+    out.append("|---|---|---|---|---|---|---|")
     for mod, cs, _, wall in sections:
         k = counts(cs)
         out.append(f"| [{mod.TITLE}](#{anchor(mod.TITLE)}) | {k['checks']} | {k['pass']} | {k['FAIL']} | "
-                   f"{k['reported']} | {duration(wall)} |")
+                   f"{k['known']} | {k['reported']} | {duration(wall)} |")
     out.append("")
     for mod, cs, figs, wall in sections:
         out += section(mod, cs, figs, wall, base)
@@ -79,7 +88,7 @@ def section(mod, checks, figures, wall, base):
             notes[key] = len(notes) + 1
             order.append(key)
         measured = c.measured_text() + (f" ({c.note})" if c.note else "")
-        result = {"pass": "pass", "FAIL": "**FAIL**", "reported": "reported"}[c.status]
+        result = {"pass": "pass", "FAIL": "**FAIL**", "known": "known FAIL", "reported": "reported"}[c.status]
         out.append(f"| {cell(c.run)} | {cell(c.quantity)} | {cell(measured)} | {cell(c.bound_text())} | {result} | "
                    f"[{notes[key]}](#{mod.NAME}-note-{notes[key]}) |")
     out.append("")

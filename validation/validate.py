@@ -18,8 +18,9 @@ the repository's report and figures stay those of one complete run. --reuse-runs
 run directories of an earlier validation whose summary says completed (for developing the
 checks; the report says so). The checks also go to runs/validation/report-<mode>.json.
 
-Exit status: 0 when every bounded check passes, 1 when one fails (or a run or a script
-broke), 2 on a usage error.
+Exit status: 0 when every bounded check passes or is a known failure (a documented
+property of a formulation, listed as such in the report), 1 when one fails (or a run or
+a script broke), 2 on a usage error.
 """
 import argparse
 import datetime
@@ -109,8 +110,9 @@ def main(argv=None):
                                           reason="the case's checks must run to the end",
                                           reference=f"{type(err).__name__}: {err}")], []
         for c in checks:
-            if c.status == "FAIL":
-                ctx.say(f"   FAIL {c.run}: {c.quantity} = {c.measured_text()} (bound {c.bound_text()})")
+            if c.status in ("FAIL", "known"):
+                ctx.say(f"   {'FAIL' if c.status == 'FAIL' else 'known FAIL'} {c.run}: {c.quantity} = "
+                        f"{c.measured_text()} (bound {c.bound_text()})")
         sections.append((mod, checks, figs, time.monotonic() - c0))
     wall = time.monotonic() - t0
 
@@ -132,7 +134,7 @@ def main(argv=None):
          "failures": [list(f) for f in ctx.failures]}, indent=2, ensure_ascii=False, default=str) + "\n")
     counts = rep.counts(all_checks)
     print(f"validate: {counts['checks']} checks: {counts['pass']} pass, {counts['FAIL']} fail, "
-          f"{counts['reported']} reported; {wall:.0f} s; report: {report}")
+          f"{counts['known']} known failures, {counts['reported']} reported; {wall:.0f} s; report: {report}")
     return 1 if counts["FAIL"] or ctx.failures else 0
 
 

@@ -47,6 +47,7 @@ TEST(SepCylinder, DetonationInterfaceSurfacePressureAndCutout) {
                           P.tLight[j] + std::hypot(P.x[0][i] - P.x[0][j], P.x[1][i] - P.x[1][j]) / c.cutout.speed);
     band[static_cast<std::size_t>(P.id[i])] = tReach > tEnd + 0.5 * c.cutout.margin / c.cutout.speed;
   }
+  const double energy0 = sim.conservation().energy();
   std::vector<std::pair<double, double>> fronts;
   std::vector<FrontPoint> uws12;
   for (double t = 4e-6; t <= tEnd + 1e-12; t += 4e-6) {
@@ -55,6 +56,7 @@ TEST(SepCylinder, DetonationInterfaceSurfacePressureAndCutout) {
     if (std::fabs(t - 12e-6) < 1e-9) uws12 = shockFront(P, cls, dx, 10 * 101325.0);
   }
   const std::vector<FrontPoint> uws16 = shockFront(P, cls, dx, 10 * 101325.0);
+  const double energyError = (sim.conservation().energy() - energy0 - sim.boundaryWork()) / energy0;
   const double zDet = fronts.back().second;
   const double speed = testing::leastSquaresSlope(fronts);
   const double d = sim.explosives()[0].burn.velocity;
@@ -117,11 +119,12 @@ TEST(SepCylinder, DetonationInterfaceSurfacePressureAndCutout) {
   std::cout << fmt::format(
       "[sep] {} particles ({} cut out), {} interface markers; detonation front {:.1f} m/s (D = {:.1f}); "
       "mixed water {}, mixed gas {} of {}, gaps {}; surface peak {:.3f} GPa, impedance-match bound {:.3f} GPa; "
-      "cut-out band peak {:.3g} Pa; energy change {:.3e} J, boundary work {:.3e} J, released {:.3e} J; "
+      "cut-out band peak {:.3g} Pa; energy change {:.3e} J, boundary work {:.3e} J, released {:.3e} J, "
+      "balance error {:.3e}; "
       "cone {:.2f}° (Mach {:.2f}°, Hugoniot at {:.3g} GPa {:.2f}°, {} points); steady front mean |Δr| {:.3f} mm ({} points)\n",
       P.nReal, sim.cutCount(), sim.interfaceLayer().size(), speed, d, mix.mixedWater, mix.mixedGas, gas, mix.gaps,
-      surface * 1e-9, im.p * 1e-9, bandPeak, sim.conservation().energy() - 0.0, sim.boundaryWork(),
-      sim.chemicalEnergyReleased(), theta * 180 / std::numbers::pi, thetaMach * 180 / std::numbers::pi, pCone * 1e-9, thetaH * 180 / std::numbers::pi,
+      surface * 1e-9, im.p * 1e-9, bandPeak, sim.conservation().energy() - energy0, sim.boundaryWork(),
+      sim.chemicalEnergyReleased(), energyError, theta * 180 / std::numbers::pi, thetaMach * 180 / std::numbers::pi, pCone * 1e-9, thetaH * 180 / std::numbers::pi,
       cone.size(), shiftErr * 1e3, nShift);
   // The burn front follows the lighting times (programmed at D) unless the volume burn
   // runs ahead of it: bound 2 % (measured within 0.1 %).
@@ -147,6 +150,11 @@ TEST(SepCylinder, DetonationInterfaceSurfacePressureAndCutout) {
   // Steady front: within one spacing on average (measured 0.11 mm).
   ASSERT_GE(nShift, 10);
   EXPECT_LT(shiftErr, dx);
+  // The case's formulation (mls_conservative) conserves Σ m (e + v²/2) pair by pair, the
+  // chemical energy included; the mirrors' and the interface force's work is W. What is
+  // left is the time integration across the burn front: bound 1e-3, as in the TNT slab
+  // (measured 4.5e-5 to 36 µs; the paper's MLS form: +0.25).
+  EXPECT_LT(std::fabs(energyError), 1e-3) << energyError;
   // Nothing strong reaches the edge of the kept water, so nothing strong can reflect from
   // it: the outer half of the margin sees less than 1 % of the surface peak (it sees the
   // smeared foot of the front, measured 0.09 %, 2.8 MPa).

@@ -92,6 +92,7 @@ const std::map<std::string, std::vector<SlabMeasure>>& results() {
     std::map<std::string, std::vector<SlabMeasure>> out;
     for (const int n : {100, 200, 500, 1000}) out["mls"].push_back(runSlab(n, "mls"));
     for (const int n : {200, 1000}) out["conservative"].push_back(runSlab(n, "conservative"));
+    for (const int n : {200, 500, 1000}) out["mls_conservative"].push_back(runSlab(n, "mls_conservative"));
     const Jwl tnt = Jwl::tnt();
     const CjState cj = chapmanJouguet(tnt);
     const auto refl = exact::reflectedShock(tnt, cj);
@@ -117,13 +118,24 @@ const std::map<std::string, std::vector<SlabMeasure>>& results() {
 // overdrives its detonation: measured +1.5 to +1.8 % at N = 200–1000, not converging with
 // N; bound 2.5 %, to catch a regression. The programmed burn alone (which would pin the
 // front to D) goes unstable in the MLS form (time-step collapse at 2.2 µs, N = 1000).
+// Conservative MLS form: the error falls with N (measured +1.05, +0.55, +0.10 % at N =
+// 200, 500, 1000); bound 1 % from N = 500: at N = 200 the peak still rises over the fit
+// window (0.75 → 0.86 P_CJ from 4 to 12 µs), which carries the P_CJ/2 point forward.
 TEST(TntSlab, FrontMovesAtTheDetonationSpeed) {
   const double d = chapmanJouguet(Jwl::tnt()).D;
   for (const auto& [f, v] : results())
-    for (const auto& m : v)
-      if (m.n >= 200) {
+    for (const auto& m : v) {
+      if (f == "mls_conservative") {
+        if (m.n >= 500) {
+          EXPECT_NEAR(m.speed / d, 1.0, 0.01) << f << " N=" << m.n;
+        }
+      } else if (m.n >= 200) {
         EXPECT_NEAR(m.speed / d, 1.0, f == "conservative" ? 0.01 : 0.025) << f << " N=" << m.n;
       }
+    }
+  const auto& mc = results().at("mls_conservative");
+  for (std::size_t k = 1; k < mc.size(); ++k)
+    EXPECT_LT(std::fabs(mc[k].speed / d - 1.0), std::fabs(mc[k - 1].speed / d - 1.0)) << mc[k].n;
 }
 
 // The peak approaches P_CJ with resolution (the paper's Fig. 4): in the MLS form it rises
@@ -131,6 +143,9 @@ TEST(TntSlab, FrontMovesAtTheDetonationSpeed) {
 // at N = 100, 200, 500, 1000). In the conservative form the artificial viscosity carries
 // part of the front's stress, so p itself peaks low (measured 0.80 and 0.81 P_CJ at N =
 // 200 and 1000: p + q reaches P_CJ, p does not); bound: within 25 % of P_CJ and rising.
+// Conservative MLS form: rising and converging (measured 0.858, 0.918, 0.946 P_CJ at N =
+// 200, 500, 1000; 0.965 and 0.977 at 2000 and 4000 in make validate, a gap falling as
+// N^−0.6): the gap to P_CJ at N = 1000 at most half that at N = 200, and within 10 %.
 TEST(TntSlab, PeakPressureApproachesCjWithResolution) {
   const double pcj = chapmanJouguet(Jwl::tnt()).p;
   const auto& mls = results().at("mls");
@@ -139,6 +154,10 @@ TEST(TntSlab, PeakPressureApproachesCjWithResolution) {
   const auto& cons = results().at("conservative");
   EXPECT_GE(cons.back().peak12, cons.front().peak12);
   EXPECT_NEAR(cons.back().peak12 / pcj, 1.0, 0.25);
+  const auto& mc = results().at("mls_conservative");
+  for (std::size_t k = 1; k < mc.size(); ++k) EXPECT_GT(mc[k].peak12, mc[k - 1].peak12) << mc[k].n;
+  EXPECT_LT(1.0 - mc.back().peak12 / pcj, 0.5 * (1.0 - mc.front().peak12 / pcj));
+  EXPECT_NEAR(mc.back().peak12 / pcj, 1.0, 0.10);
 }
 
 // Behind the front, the exact Taylor wave of the JWL C-J isentrope. The L1 error (mean
@@ -147,13 +166,17 @@ TEST(TntSlab, PeakPressureApproachesCjWithResolution) {
 // (measured 0.026 → 0.015 from N = 200 to 1000). In the MLS form the overdriven front
 // sits ahead of the exact one by a distance that grows with time, not with 1/N (measured
 // 0.033, 0.024, 0.019, 0.022 at N = 100, 200, 500, 1000). Bounds: 2 % conservative at
-// N = 1000 and falling; MLS 3 % from N = 200 on.
+// N = 1000 and falling; MLS 3 % from N = 200 on. Conservative MLS form: the same bound
+// as the conservative form, falling (measured 0.021, 0.011, 0.007 at N = 200, 500, 1000).
 TEST(TntSlab, ProfileFollowsTheTaylorWave) {
   const auto& mls = results().at("mls");
   for (std::size_t k = 1; k < mls.size(); ++k) EXPECT_LT(mls[k].taylorL1, 0.03) << mls[k].n;
   const auto& cons = results().at("conservative");
   EXPECT_LT(cons.back().taylorL1, cons.front().taylorL1);
   EXPECT_LT(cons.back().taylorL1, 0.02);
+  const auto& mc = results().at("mls_conservative");
+  for (std::size_t k = 1; k < mc.size(); ++k) EXPECT_LT(mc[k].taylorL1, mc[k - 1].taylorL1) << mc[k].n;
+  EXPECT_LT(mc.back().taylorL1, 0.02);
 }
 
 // At the far wall the detonation reflects as a shock; at the instant of reflection its
@@ -162,7 +185,10 @@ TEST(TntSlab, ProfileFollowsTheTaylorWave) {
 // smeared peak. MLS: within 5 % at N = 1000 (measured 0.75, 0.88, 0.99, 1.005 of the
 // exact 47.6 GPa at N = 100, 200, 500, 1000). Conservative: as at the detonation front,
 // the viscosity carries part of the stress and p peaks low (measured 0.71 and 0.74);
-// bound 35 %, and rising with N.
+// bound 35 %, and rising with N. Conservative MLS form: the front arrives 5 % low at
+// N = 1000 and the wall particle samples the reflection's smeared peak (measured 0.79,
+// 0.87, 0.91 of the exact at N = 200, 500, 1000; 0.96 at 4000): bound 15 % at N = 1000,
+// rising with N.
 TEST(TntSlab, ReflectedShockAtTheFarWall) {
   const Jwl tnt = Jwl::tnt();
   const double exactP = exact::reflectedShock(tnt, chapmanJouguet(tnt)).p;
@@ -170,6 +196,9 @@ TEST(TntSlab, ReflectedShockAtTheFarWall) {
   const auto& cons = results().at("conservative");
   EXPECT_NEAR(cons.back().wallPeak / exactP, 1.0, 0.35);
   EXPECT_GE(cons.back().wallPeak, cons.front().wallPeak);
+  const auto& mc = results().at("mls_conservative");
+  for (std::size_t k = 1; k < mc.size(); ++k) EXPECT_GT(mc[k].wallPeak, mc[k - 1].wallPeak) << mc[k].n;
+  EXPECT_NEAR(mc.back().wallPeak / exactP, 1.0, 0.15);
 }
 
 TEST(TntSlab, BurnFractionIsMonotoneAndCompleteBehindTheFront) {
@@ -182,12 +211,12 @@ TEST(TntSlab, BurnFractionIsMonotoneAndCompleteBehindTheFront) {
 }
 
 // The chemical energy e0 is part of e from the start, so the released energy Σ m F e0
-// equals what the flow gained exactly when Σ m (e + v²/2) is conserved. Conservative form:
-// bound 1e-3 (time integration across the burn front); MLS: its formulation error at this
-// strong shock, bound 5 %.
+// equals what the flow gained exactly when Σ m (e + v²/2) is conserved. Both conservative
+// forms: bound 1e-3 (time integration across the burn front; measured 1e-5); MLS: its
+// formulation error at this strong shock, bound 5 %.
 TEST(TntSlab, ChemicalEnergyReleasedEqualsEnergyGained) {
   for (const auto& [f, v] : results()) {
-    const double tol = f == "conservative" ? 1e-3 : 0.05;
+    const double tol = f == "mls" ? 0.05 : 1e-3;
     for (const auto& m : v) {
       EXPECT_LT(std::fabs(m.energyError), tol) << f << " N=" << m.n;
       EXPECT_NEAR(m.gained / m.released, 1.0, tol) << f << " N=" << m.n;

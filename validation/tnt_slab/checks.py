@@ -25,18 +25,30 @@ SPEED_WHY = {
            "+1.5 to +1.8 % at N = 200–1000, not converging with N (test_tnt_slab.cpp keeps 2.5 % as a "
            "regression guard). The programmed burn alone, which would pin the front to D, goes unstable in the "
            "MLS form",
+    "mls_conservative": "the issue's bound, 1 %, from N = 500 (test_tnt_slab.cpp): the conservative MLS form's error "
+                        "falls with N (measured +1.05, +0.55, +0.10 % at N = 200, 500, 1000); at N = 200 the peak "
+                        "still rises over the fit window (0.75 → 0.86 P_CJ from 4 to 12 µs), which carries the "
+                        "P_CJ/2 point forward",
 }
+# The paper's form misses these bounds by construction (see docs/theory.md): solver.formulation =
+# "mls_conservative", the cases' default, meets them.
+MLS_KNOWN = ("the paper's MLS form is not conservative, so it converges to wrong jump conditions "
+             "(Hou & LeFloch 1994); mls_conservative meets this bound")
 ENERGY_WHY = {
     "conservative": "the chemical energy e0 is in e from the start, so Σ m (e + v²/2) is conserved up to the time "
                     "integration across the burn front: bound 1e-3 (test_tnt_slab.cpp)",
     "mls": "a validation allows the MLS form 1 % (the accuracy asked of the detonation speed); the formulation "
            "gains 1.0–1.4 % at this strong front (test_tnt_slab.cpp keeps 5 % as a regression guard)",
+    "mls_conservative": "the conservative MLS form conserves Σ m (e + v²/2) pair by pair, so only the time "
+                        "integration across the burn front is left: bound 1e-3, as the conservative form "
+                        "(test_tnt_slab.cpp)",
 }
 
 
 def validate(ctx):
-    series = ({"mls": (100, 200, 500, 1000), "conservative": (200, 1000)} if ctx.quick
-              else {f: (100, 200, 500, 1000, 2000) for f in ("mls", "conservative")})
+    series = ({"mls": (100, 200, 500, 1000), "conservative": (200, 1000), "mls_conservative": (200, 500, 1000)}
+              if ctx.quick else {**{f: (100, 200, 500, 1000, 2000) for f in ("mls", "conservative")},
+                                 "mls_conservative": (100, 200, 500, 1000, 2000, 4000)})
     checks, figures, lines = [], [], []
     figdir = ctx.figure_dir(NAME)
     for f, ns in series.items():
@@ -74,12 +86,15 @@ def validate(ctx):
 
 def _run_checks(f, n, m):
     label = f"{f} N = {n}"
+    if f == "mls_conservative":
+        return _run_checks_mls_conservative(label, n, m)
     cons = f == "conservative"
     out = []
     if n >= 200:
         out.append(Check(NAME, label, "front speed (4–12 µs) vs D_CJ", 100 * m["front_speed_relative_to_cj"], "%",
                          "|·| ≤", 1.0, SPEED_WHY[f], REFERENCE, fmt="+.2f", bfmt="g",
-                         note=f"{m['front_speed']:.0f} vs {m['cj_computed']['D']:.0f} m/s"))
+                         note=f"{m['front_speed']:.0f} vs {m['cj_computed']['D']:.0f} m/s",
+                         known=MLS_KNOWN if f == "mls" else ""))
     else:
         out.append(Check(NAME, label, "front speed (4–12 µs) vs D_CJ", 100 * m["front_speed_relative_to_cj"], "%",
                          reason="reported: at N = 100 the front is 10 particles wide (the test checks N ≥ 200)",
@@ -119,7 +134,49 @@ def _run_checks(f, n, m):
                          "MLS: within 5 % at N ≥ 1000 (measured 0.75, 0.88, 0.99, 1.005 of the exact at N = "
                          "100–1000; test_tnt_slab.cpp)", REFLECTED, fmt="+.2f", bfmt="g",
                          note="" if wall is None else f"{m['wall_peak_14_16us'] / 1e9:.2f} GPa"))
-    out += [
+    return out + _burn_and_energy_checks(f, label, m, 1e-3 if cons else 0.01)
+
+
+def _run_checks_mls_conservative(label, n, m):
+    f = "mls_conservative"
+    out = []
+    speed = 100 * m["front_speed_relative_to_cj"]
+    note = f"{m['front_speed']:.0f} vs {m['cj_computed']['D']:.0f} m/s"
+    if n >= 500:
+        out.append(Check(NAME, label, "front speed (4–12 µs) vs D_CJ", speed, "%", "|·| ≤", 1.0, SPEED_WHY[f],
+                         REFERENCE, fmt="+.2f", bfmt="g", note=note))
+    else:
+        out.append(Check(NAME, label, "front speed (4–12 µs) vs D_CJ", speed, "%",
+                         reason="reported: the test bounds it from N = 500 (" + SPEED_WHY[f] + ")",
+                         reference=REFERENCE, fmt="+.2f", note=note))
+    taylor = 100 * m["taylor_l1_12us_over_pcj"]
+    if n >= 1000:
+        out.append(Check(NAME, label, "Taylor-wave error mean |p − p_T|/P_CJ at 12 µs", taylor, "%", "<", 2.0,
+                         "the smeared front's band, as in the conservative form: bound 2 % at N ≥ 1000 (measured "
+                         "2.1, 1.1, 0.73 % at N = 200, 500, 1000; test_tnt_slab.cpp)", REFERENCE, fmt=".2f",
+                         bfmt="g"))
+        peak = m["peak_pressure_12us_over_pcj"]
+        out.append(Check(NAME, label, "peak pressure at 12 µs vs P_CJ", relative(peak, 1.0), "%", "|·| ≤", 10.0,
+                         "the peak converges to P_CJ with resolution (the paper's Fig. 4; measured 0.858, 0.918, "
+                         "0.946 P_CJ at N = 200, 500, 1000, the gap falling as N^−0.6): within 10 % at N ≥ 1000 "
+                         "(test_tnt_slab.cpp), and see the series checks", REFERENCE, fmt="+.2f", bfmt="g",
+                         note=f"{peak:.3f} P_CJ"))
+        wall = m.get("wall_peak_over_reflected_exact")
+        out.append(Check(NAME, label, "largest p at the far wall, 14–16 µs, vs the exact reflected shock",
+                         relative(wall, 1.0), "%", "|·| ≤", 15.0,
+                         "the front arrives 5 % low at N = 1000 and the wall particle samples the reflection's "
+                         "smeared peak (measured 0.79, 0.87, 0.91 of the exact at N = 200, 500, 1000): bound 15 % "
+                         "at N ≥ 1000, rising with N (test_tnt_slab.cpp)", REFLECTED, fmt="+.2f", bfmt="g",
+                         note="" if wall is None else f"{m['wall_peak_14_16us'] / 1e9:.2f} GPa"))
+    else:
+        out.append(Check(NAME, label, "Taylor-wave error mean |p − p_T|/P_CJ at 12 µs", taylor, "%",
+                         reason="reported: the test bounds it from N = 1000, and its fall with N",
+                         reference=REFERENCE, fmt=".2f"))
+    return out + _burn_and_energy_checks(f, label, m, 1e-3)
+
+
+def _burn_and_energy_checks(f, label, m, energy_bound):
+    return [
         Check(NAME, label, "burn fraction within [0, 1] at every snapshot", m["burn_in_range"], "", "is", True,
               "a fraction (test_tnt_slab.cpp)", "the burn model"),
         Check(NAME, label, "smallest change of a particle's burn fraction between snapshots", m["burn_min_increase"],
@@ -128,10 +185,9 @@ def _run_checks(f, n, m):
               m["burnt_behind_front_12us"], "", "is", True,
               "the C-J volume burn completes within the front's few h (test_tnt_slab.cpp)", "the burn model"),
         Check(NAME, label, "energy balance (E − E0 − W)/E0", m["energy_balance_error"], "", "|·| ≤",
-              1e-3 if cons else 0.01, ENERGY_WHY[f], "conservation of energy, the chemical energy e0 included",
-              fmt=".3e", bfmt=".0e"),
+              energy_bound, ENERGY_WHY[f], "conservation of energy, the chemical energy e0 included",
+              fmt=".3e", bfmt=".0e", known=MLS_KNOWN if f == "mls" else ""),
     ]
-    return out
 
 
 def _series_checks(f, done):
@@ -145,6 +201,28 @@ def _series_checks(f, done):
                              m1["peak_pressure_12us"] / m0["peak_pressure_12us"], "", "≥", 0.99,
                              "the peak rises with N toward P_CJ (the paper's Fig. 4), to within 1 % once converged "
                              "(test_tnt_slab.cpp)", REFERENCE, fmt=".4f", bfmt="g"))
+    elif f == "mls_conservative":
+        pcj = next(iter(by_n.values()))["cj_computed"]["p"]
+        for (n0, _, m0), (n1, _, m1) in zip(done, done[1:]):
+            label = f"mls_conservative N = {n0} → {n1}"
+            out += [
+                Check(NAME, label, "peak pressure at 12 µs, finer over coarser",
+                      m1["peak_pressure_12us"] / m0["peak_pressure_12us"], "", ">", 1.0,
+                      "the peak rises with N toward P_CJ (the paper's Fig. 4; test_tnt_slab.cpp)", REFERENCE,
+                      fmt=".4f", bfmt="g"),
+                Check(NAME, label, "|front speed − D_CJ|, finer over coarser",
+                      abs(m1["front_speed_relative_to_cj"]) / max(abs(m0["front_speed_relative_to_cj"]), 1e-12), "",
+                      "<", 1.0, "a conservative scheme converges to the right jump conditions, so the front's "
+                      "speed error falls with N (test_tnt_slab.cpp, N = 200 → 500 → 1000)", REFERENCE, fmt=".3f",
+                      bfmt="g"),
+            ]
+        if 200 in by_n and 1000 in by_n:
+            gap0 = 1.0 - by_n[200]["peak_pressure_12us"] / pcj
+            gap1 = 1.0 - by_n[1000]["peak_pressure_12us"] / pcj
+            out.append(Check(NAME, "mls_conservative N = 200 → 1000", "gap of the peak to P_CJ, finer over coarser",
+                             gap1 / gap0, "", "≤", 0.5, "the peak converges to P_CJ (measured gap ∝ N^−0.6, so a "
+                             "5× finer spacing at least halves it; test_tnt_slab.cpp)", REFERENCE, fmt=".3f",
+                             bfmt="g"))
     elif 200 in by_n and len(by_n) > 1:
         top = max(by_n)
         a, b = by_n[200], by_n[top]
