@@ -18,6 +18,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent  # the source tree
+# Check.known for the checks the paper's MLS form misses by construction (docs/theory.md).
+PAPER_MLS_KNOWN = ("the paper's MLS form is not conservative (its shape gradients are not antisymmetric), so it "
+                   "does not conserve energy and converges to wrong jump conditions at strong fronts (Hou & "
+                   "LeFloch 1994); the mls_conservative form meets this bound")
 PYTHON = "/usr/bin/python3"  # the system interpreter, which has numpy and matplotlib
 
 # Comparison operators: symbol in the report -> predicate(measured, bound).

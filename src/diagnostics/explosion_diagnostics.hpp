@@ -25,31 +25,34 @@ struct FrontPoint {
 };
 
 /// The underwater shock front: per bin of width `bin` along the last axis, the leading
-/// pressure peak of the non-explosive particles — among those with p ≥ pMin, find the one
-/// farthest out along the first axis, then take the largest pressure within 4 h of it
-/// inward (the smeared shock is 3–4 h wide). (The bin's overall maximum can sit at the gas–water boundary instead, where the
-/// pressure behind an attenuated shock is higher than at the shock itself.) In 1D: the
-/// particle of largest pressure.
+/// pressure peak of the non-explosive particles with p ≥ pMin — walking inward along the
+/// first axis from the farthest one out, the largest pressure met before p falls below
+/// half of it. (The smeared shock's foot runs several h ahead of its peak in water, so a
+/// fixed window behind the farthest particle can miss the peak; the bin's overall maximum
+/// can sit at the gas–water boundary instead, where the pressure behind an attenuated
+/// shock is higher than at the shock itself.) In 1D: the particle of largest pressure.
 template <int D>
 std::vector<FrontPoint> shockFront(const Particles<D>& P, const MaterialClasses& cls, double bin, double pMin) {
-  std::map<long, std::pair<double, double>> outer;  // bin → (outermost r with p ≥ pMin, its h)
+  std::map<long, std::vector<FrontPoint>> bins;
   auto binOf = [&](std::size_t i) { return D == 1 ? 0L : static_cast<long>(std::floor(P.x[D - 1][i] / bin)); };
   for (std::size_t i = 0; i < P.nReal; ++i) {
     if (cls.explosive[static_cast<std::size_t>(P.mat[i])] || P.p[i] < pMin) continue;
-    const long b = binOf(i);
-    auto it = outer.find(b);
-    if (it == outer.end() || P.x[0][i] > it->second.first) outer[b] = {P.x[0][i], P.h[i]};
-  }
-  std::map<long, FrontPoint> best;
-  for (std::size_t i = 0; i < P.nReal; ++i) {
-    if (cls.explosive[static_cast<std::size_t>(P.mat[i])] || P.p[i] < pMin) continue;
-    const long b = binOf(i);
-    if (D > 1 && P.x[0][i] < outer[b].first - 4.0 * outer[b].second) continue;
-    auto it = best.find(b);
-    if (it == best.end() || P.p[i] > it->second.p) best[b] = {P.x[D - 1][i], P.x[0][i], P.p[i]};
+    bins[binOf(i)].push_back({P.x[D - 1][i], P.x[0][i], P.p[i]});
   }
   std::vector<FrontPoint> out;
-  for (const auto& [b, f] : best) out.push_back(f);
+  for (auto& [b, pts] : bins) {
+    if (D == 1) {
+      out.push_back(*std::max_element(pts.begin(), pts.end(), [](const auto& l, const auto& r) { return l.p < r.p; }));
+      continue;
+    }
+    std::sort(pts.begin(), pts.end(), [](const auto& l, const auto& r) { return l.across > r.across; });
+    FrontPoint best = pts.front();
+    for (const auto& f : pts) {
+      if (f.p > best.p) best = f;
+      else if (f.p < 0.5 * best.p) break;
+    }
+    out.push_back(best);
+  }
   return out;
 }
 

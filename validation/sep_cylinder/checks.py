@@ -4,19 +4,19 @@ come from tests/validation/test_sep_cylinder.cpp and DESIGN §4)."""
 import csv
 import json
 
-from harness import Check, run_failed, summary
+from harness import PAPER_MLS_KNOWN, Check, run_failed, summary
 
 NAME = "sep_cylinder"
 TITLE = "SEP cylinder in water (paper Figs. 5–6)"
 ABOUT = ("The paper's main problem: a SEP charge 10 mm in diameter and 250 mm long on the axis of an "
          "axisymmetric (r, z) water domain, lit on the axis at its lower end, to 36 µs, at the paper's "
-         "dx = 0.5 mm (quick: the test's dx = 1 mm to 16 µs); MLS, fictitious interface particles, cut-out "
+         "dx = 0.5 mm (quick: the test's dx = 1 mm to 16 µs); conservative MLS, fictitious interface particles, cut-out "
          "water. The detonation speed, the shock cone, the steadiness of the front in the detonation's frame, "
          "the water shock at the charge surface, and the mixing of water and products. The coarse run "
          "(dx = 1 mm) with and without the interface particles is reported for the mixing.")
 REFERENCE = ("no published numbers in the paper's text: the references follow from the physics "
              "(validation/sep_cylinder/README.md; DESIGN §4)")
-MACH_MARGIN_DEG = 1.0
+HUGONIOT_MARGIN_DEG = 1.0
 
 
 def validate(ctx):
@@ -34,12 +34,17 @@ def validate(ctx):
     checks += _plot_sep_checks(label, m, ctx.quick)
     checks += _mixing_checks(label, run, ctx.quick)
     s = summary(run)
+    conservative = s.get("formulation") in ("conservative", "mls_conservative")
     checks.append(Check(NAME, label, "energy balance error", s["conservation"]["energy_balance_error"], "", "|·| ≤",
-                        0.01, "a validation allows the MLS form 1 % (the accuracy asked of the other answers; no test "
-                        "sets a bound here). Beside the MLS form's own error, the pressure floor (cavitation), the "
-                        "interface particles' repulsion and the open faces each change the energy of the real "
-                        "particles; (E − E0 − W)/max(|E0|, |E|, |W|) from summary.json, E0 with the chemical energy",
-                        "conservation of energy, the chemical energy e0 included", fmt=".2e", bfmt=".0e"))
+                        1e-3 if conservative else 0.01,
+                        "the case's conservative MLS form conserves Σ m (e + v²/2) pair by pair, the chemical energy "
+                        "included; the mirrors' and the interface repulsion's work is W, the pressure floor acts "
+                        "only through p: what is left is the time integration across the burn front, bound 1e-3 as "
+                        "in the TNT slab (test_sep_cylinder.cpp)" if conservative else
+                        "a validation allows the MLS form 1 % (the accuracy asked of the other answers; no test "
+                        "sets a bound here)", "conservation of energy, the chemical energy e0 included; "
+                        "(E − E0 − W)/max(|E0|, |E|, |W|) from summary.json", fmt=".2e", bfmt=".0e",
+                        known="" if conservative else PAPER_MLS_KNOWN))
     captions = {
         "fig5_outline.png": "SEP: the underwater shock (UWS) and the gas–water boundary at the end time (the paper's Fig. 5)",
         "fig6_peak_pressure.png": "SEP: peak pressure along the shock against r/r0 (the paper's Fig. 6)",
@@ -94,19 +99,29 @@ def _plot_sep_checks(label, m, quick):
                      "(plot_sep.py's criterion; test_sep_cylinder.cpp asserts θ > θ_Mach)", mach_ref, fmt=".2f",
                      bfmt=".2f", note=fit))
     if not quick:
+        theta_h = k.get("hugoniot_consistent_deg")
         out.append(Check(
-            NAME, label, "cone half-angle θ minus the Mach limit", None if theta is None else theta - mach, "°", "≤",
-            MACH_MARGIN_DEG,
-            "far from the charge the half-angle tends to asin(c0/D) (DESIGN §4). Over the fitted r/r0 = 4–15 the "
-            "front's own pressure implies a steady angle asin(U_s(p)/D) of about 12.8°, 0.5° above the limit; "
-            "a front whose angle agreed with its strength would lie within 1° of the limit (twice that 0.5°, "
-            "for the smeared peak's underestimate of p). A larger angle means the front is not yet steady "
-            "in the detonation's frame at these radii, or the SPH shock runs faster than its strength implies",
-            mach_ref, fmt="+.2f", bfmt="g",
-            note="" if theta is None else f"Hugoniot-consistent {k['hugoniot_consistent_deg']:.2f}°"))
-        out.append(Check(NAME, label, "cone angle implied by the front's pressure, asin(U_s(p)/D)",
-                         k.get("hugoniot_consistent_deg"), "°", reason="reported: " + k.get("hugoniot_consistent", ""),
-                         reference="the water Hugoniot U_s = c0 + s u_p", fmt=".2f"))
+            NAME, label, "cone half-angle θ minus the angle its own pressure implies, asin(U_s(p)/D)",
+            None if theta is None or theta_h is None else theta - theta_h, "°", "|·| ≤", HUGONIOT_MARGIN_DEG,
+            "a front steady in the detonation's frame has normal speed D sin θ, and a shock of peak p runs at "
+            "U_s(p) on the water Hugoniot, so the two angles must agree; 1° allows for the straight line fitted "
+            "to a front that curves toward the Mach angle as it weakens (the halves below) and for the smeared "
+            "peak's underestimate of p", "the water Hugoniot U_s = c0 + s u_p (DESIGN §2)", fmt="+.2f", bfmt="g",
+            note="" if theta_h is None else f"asin(U_s(p)/D) = {theta_h:.2f}°"))
+        inner, outer = k.get("inner_half_deg"), k.get("outer_half_deg")
+        out.append(Check(
+            NAME, label, "cone half-angle of the outer half of the fit range minus the inner half's",
+            None if inner is None or outer is None else outer - inner, "°", "<", 0.0,
+            "far from the charge the half-angle tends to asin(c0/D) (DESIGN §4): as the front weakens with r its "
+            "angle must fall toward the Mach limit", mach_ref, fmt="+.2f", bfmt="g",
+            note="" if inner is None or outer is None else
+            f"{inner:.2f}° inside r/r0 = {k['split_r_over_r0']:.1f}, {outer:.2f}° outside"))
+        out.append(Check(
+            NAME, label, "cone half-angle θ minus the Mach limit", None if theta is None else theta - mach, "°",
+            reason="reported: within the domain (r/r0 ≤ 13) the front's peak is still 0.2–0.6 GPa, a shock well "
+                   "above acoustic strength, so its angle lies above the limit by what the Hugoniot check above "
+                   "accounts for; the limit itself is reached only where the front is acoustic",
+            reference=mach_ref, fmt="+.2f"))
     s = m.get("steady_front") or {}
     out.append(Check(NAME, label, "steady front: mean |Δr| of the UWS at t2 vs t1 moved on by D (t2 − t1)",
                      s.get("mean_abs_dr_mm"), "mm", "≤", s.get("tolerance_mm", m["dx_mm"]),

@@ -211,7 +211,20 @@ def cone_angle(run, t, rmin_over_r0=4.0):
     sigma = math.degrees(sb / (1.0 + slope * slope))
     us = run.water_shock_speed(p)
     theta_h = np.degrees(np.arcsin(np.minimum(us / run.D, 1.0)))
+    # The front is a cone only far away: split the fit range at its middle radius and fit
+    # each half, to see the angle fall toward the Mach limit with r.
+    mid = 0.5 * (r.min() + r.max())
+    halves = []
+    for w in (r < mid, r >= mid):
+        if w.sum() >= 5 and np.ptp(z[w]) > 0:
+            b = float(np.polyfit(z[w], r[w], 1)[0])
+            halves.append(math.degrees(math.atan(abs(b))))
+        else:
+            halves.append(None)
     return {
+        "inner_half_deg": halves[0],
+        "outer_half_deg": halves[1],
+        "split_r_over_r0": float(mid / run.r_charge),
         "definition": "θ = angle between the underwater shock front and the axis, atan|dr/dz| of a "
         "straight line r(z) fitted to the UWS points at the end time; a steady front moving with the "
         "detonation at D has normal speed U_s = D sin θ, so θ → asin(c0/D) (the Mach angle) far away",

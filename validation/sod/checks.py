@@ -1,11 +1,11 @@
 """Sod's shock tube: the checks of `undex validate` (bounds and reasons from
 tests/validation/test_sod.cpp; the measuring is validation/sod/plot_sod.py --json)."""
-from harness import Check, run_failed, summary
+from harness import PAPER_MLS_KNOWN, Check, run_failed, summary
 
 NAME = "sod"
 TITLE = "Sod shock tube"
 ABOUT = ("Planar ideal gas (γ = 1.4), ρ, p = 1, 1 | 0.125, 0.1 at x0 = 0.5, to t = 0.2: shock capturing, "
-         "the contact and the rarefaction fan, in 1D at dx = 1/400 and 1/800 in both formulations, and "
+         "the contact and the rarefaction fan, in 1D at dx = 1/400 and 1/800 in the three formulations, and "
          "as a 2D Cartesian strip (8 particles across, mirror walls) that must give the 1D answer.")
 REFERENCE = ("exact Riemann solution, E. F. Toro, Riemann Solvers and Numerical Methods for Fluid Dynamics, "
              "3rd ed. 2009, §4.2–4.5 (validation/sod/plot_sod.py; C++: validation/exact/riemann.hpp)")
@@ -14,12 +14,15 @@ L1_BOUND = {400: 0.0096, 800: 0.0082}
 L1_REASON = ("the L1 error is dominated by the smeared shock and contact (a few h wide, so ∝ dx) plus, in the "
              "MLS form, a 1.5 % overshoot of the plateau velocity; the DESIGN's 1D prototype measured 0.008 "
              "(1/400) and 0.006 (1/800); the bound allows 20 % above those (tests/validation/test_sod.cpp)")
-ENERGY_BOUND = {"conservative": 1e-5, "mls": 5e-3}
+ENERGY_BOUND = {"conservative": 1e-5, "mls": 5e-3, "mls_conservative": 1e-5}
 ENERGY_REASON = {
     "conservative": "fixed walls: the conservative form conserves Σ m (e + v²/2) up to the leap-frog's O(dt²) "
                     "error (measured 7e-7); bound 1e-5 (test_sod.cpp)",
     "mls": "the MLS form is not conservative: the DESIGN's prototype drifted 0.2 %; bound 0.5 % (test_sod.cpp; "
            "tighter than the 1 % allowed the MLS form elsewhere)",
+    "mls_conservative": "fixed walls: the conservative MLS form's pair terms are antisymmetric (docs/theory.md), so it "
+                        "conserves Σ m (e + v²/2) up to the leap-frog's O(dt²) error like the conservative form "
+                        "(measured 7.8e-7 at 1/400, 3.2e-7 at 1/800); the conservative form's bound, 1e-5",
 }
 
 
@@ -27,7 +30,7 @@ def validate(ctx):
     checks, figures, table = [], [], []
     figdir = ctx.figure_dir(NAME)
     runs = {}
-    for f in ("mls", "conservative"):
+    for f in ("mls", "conservative", "mls_conservative"):
         for n in (400, 800):
             run = ctx.run(f"sod_{f}_{n}", "sod.toml", [f"particles.dx={1 / n!r}", f"solver.formulation={f}"])
             label = f"1D {f} dx = 1/{n}"
@@ -88,7 +91,8 @@ def _run_checks(label, f, n, run, l1, mass=True):
                  reason=L1_REASON, reference=REFERENCE)]
     out.append(Check(NAME, label, "energy balance error", s["conservation"]["energy_balance_error"], op="|·| ≤",
                      bound=ENERGY_BOUND[f], fmt=".2e", bfmt=".0e", reason=ENERGY_REASON[f] + "; (E − E0 − W)/max(|E0|, |E|, |W|) "
-                     "from summary.json", reference="conservation of energy (walls fixed, W = 0)"))
+                     "from summary.json", reference="conservation of energy (walls fixed, W = 0)",
+                     known=PAPER_MLS_KNOWN if f == "mls" else ""))
     if mass:
         out.append(Check(NAME, label, "relative mass change", s["conservation"]["relative_mass_change"], op="=",
                          bound=0.0, fmt=".1e", bfmt="g", reason="particles keep their masses and none is lost: Σ m is the same "
@@ -107,6 +111,7 @@ def _write_results(ctx, rows):
             "L1 = mean |ρ − ρ_exact| over the particles at t = 0.2 (exact: Toro 2009, §4).", "",
             "| run | particles | L1(ρ) | energy balance error | steps | wall s | pairs/s |",
             "|---|---|---|---|---|---|---|", *rows, "",
-            "Plots: `sod_mls_800.png`, `sod_conservative_800.png`, `sod_strip_vs_1d.png`.",
+            "Plots: `sod_mls_800.png`, `sod_conservative_800.png`, `sod_mls_conservative_800.png`, "
+            "`sod_strip_vs_1d.png`.",
             "The checks with their bounds and reasons: `validation/report.md` (from `validation/sod/checks.py`)."]
     ctx.results_path(NAME, "results.md").write_text("\n".join(text) + "\n")

@@ -1,7 +1,7 @@
 """The paper's TNT slab: the checks of `undex validate` (bounds and reasons from
 tests/validation/test_tnt_slab.cpp and the issue's 1 % on the detonation speed; the
 measuring is validation/tnt_slab/plot_tnt.py --json)."""
-from harness import Check, relative, run_failed
+from harness import PAPER_MLS_KNOWN, Check, relative, run_failed
 
 NAME = "tnt_slab"
 TITLE = "TNT slab (paper Figs. 3–4)"
@@ -32,8 +32,7 @@ SPEED_WHY = {
 }
 # The paper's form misses these bounds by construction (see docs/theory.md): solver.formulation =
 # "mls_conservative", the cases' default, meets them.
-MLS_KNOWN = ("the paper's MLS form is not conservative, so it converges to wrong jump conditions "
-             "(Hou & LeFloch 1994); mls_conservative meets this bound")
+MLS_KNOWN = PAPER_MLS_KNOWN
 ENERGY_WHY = {
     "conservative": "the chemical energy e0 is in e from the start, so Σ m (e + v²/2) is conserved up to the time "
                     "integration across the burn front: bound 1e-3 (test_tnt_slab.cpp)",
@@ -214,7 +213,12 @@ def _series_checks(f, done):
                       abs(m1["front_speed_relative_to_cj"]) / max(abs(m0["front_speed_relative_to_cj"]), 1e-12), "",
                       "<", 1.0, "a conservative scheme converges to the right jump conditions, so the front's "
                       "speed error falls with N (test_tnt_slab.cpp, N = 200 → 500 → 1000)", REFERENCE, fmt=".3f",
-                      bfmt="g"),
+                      bfmt="g") if n0 >= 200 else
+                Check(NAME, label, "|front speed − D_CJ|, finer over coarser",
+                      abs(m1["front_speed_relative_to_cj"]) / max(abs(m0["front_speed_relative_to_cj"]), 1e-12), "",
+                      reason="reported: at N = 100 the front is 10 particles wide and its speed is not yet "
+                             "resolved, as for the single runs (the test checks N ≥ 200)", reference=REFERENCE,
+                      fmt=".3f"),
             ]
         if 200 in by_n and 1000 in by_n:
             gap0 = 1.0 - by_n[200]["peak_pressure_12us"] / pcj

@@ -69,7 +69,7 @@ def main():
         print(f"{label}: plateau p = {plateau:.4e} Pa (exact {pe:.4e}, {100 * (plateau / pe - 1):+.2f} %), "
               f"front {front * 1e3:.3f} mm (exact {us * t * 1e3:.3f}), "
               f"energy balance error {summary['conservation']['energy_balance_error']:.2e}")
-        style = "-" if summary["formulation"] == "mls" else "--"
+        style = {"mls": "-", "conservative": "--"}.get(summary["formulation"], "-.")
         line, = ax.plot(x * 1e3, p / 1e9, style, lw=1.2, label=label)
         ax.plot([xp * 1e3, us * t * 1e3, us * t * 1e3], [pe / 1e9, pe / 1e9, 0], ":", color=line.get_color(), lw=1)
     ax.set_xlabel("x [mm]")
