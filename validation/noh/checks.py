@@ -106,6 +106,28 @@ def validate(ctx):
                                     "(test_noh.cpp sets none for the slab)", "conservation of energy",
                                     fmt=".2e", bfmt=".0e"))
 
+    if not ctx.quick:
+        # The conservative MLS slab loses its z-symmetry at h = 1.6 dx (above): under the
+        # uniaxial compression h shrinks as ρ^(-1/2) below the unchanged spacing along z, and
+        # the antisymmetrised (transposed) half of the pair force is then unstable across the
+        # rows (the conservative SPH form more so; the paper's MLS form, exactly consistent,
+        # not at all). The same run with h = 2.4 dx isolates that cause.
+        f = "mls_conservative"
+        run = ctx.run("noh_cylinder_rz_mls_conservative_h2.4", "noh_cylinder_rz.toml",
+                      [f"particles.dx={dx!r}", f"solver.formulation={f}", "particles.h_factor=2.4"])
+        label = f"2D axisymmetric slab {f} dx = {dx:g}, h = 2.4 dx"
+        if not run.ok:
+            checks.append(run_failed(NAME, run, label))
+        else:
+            m = ctx.plot("noh/plot_noh.py", [run.dir, "--alpha", "1", "-o", run.dir / "noh.png"],
+                         run.dir / "noh.json", lines)
+            if m is not None:
+                checks.append(Check(NAME, label, "max |v_z| / max |v_r|", m["max_abs_vz_over_max_abs_vr"], "", "<",
+                                    1e-8, "no z-dependence (test_noh.cpp's bound); with a kernel wide enough across "
+                                    "the compressed rows the antisymmetrised pair force keeps the flow z-independent "
+                                    "to round-off, which locates the failure at h = 1.6 dx", "no flow along z",
+                                    fmt=".2e", bfmt=".0e"))
+
     if not ctx.quick:  # the sphere in (r, z): reported (no test sets bounds for it yet)
         run = ctx.run("noh_axisymmetric", "noh_axisymmetric.toml", ["particles.dx=0.02", "solver.formulation=mls"])
         label = "2D axisymmetric sphere mls dx = 0.02"
