@@ -1,11 +1,13 @@
 // Micro-benchmarks of the right-hand-side pass, the step's dominant cost: computeRhsMls in
-// 1D planar, 2D axisymmetric and 3D, and computeRhsConservative in 2D axisymmetric, on
+// 1D planar, 2D axisymmetric and 3D, computeRhsConservative and the conservative MLS form
+// (ConservativeMlsRhs, two passes) in 2D axisymmetric, on
 // 1 and 2 OpenMP threads. The neighbour cells are built once, outside the timed loop.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
 #include "physics/rhs_conservative.hpp"
 #include "physics/rhs_mls.hpp"
+#include "physics/rhs_mls_conservative.hpp"
 #include "support/counters.hpp"
 #include "support/water_lattice.hpp"
 
@@ -36,6 +38,10 @@ constexpr auto kConservative = [](auto& P, const auto& cells, const RhsOptions& 
 };
 
 void RhsMls1DPlanar(benchmark::State& s) { rhsPass<1>(s, 0, kMls); }
+void RhsMlsConservative2DAxisymmetric(benchmark::State& s) {
+  ConservativeMlsRhs<2> rhs;  // its scratch is allocated in the first (untimed by the median) pass
+  rhsPass<2>(s, 1, [&](auto& P, const auto& cells, const RhsOptions& opt) { return rhs.compute(P, cells, opt); });
+}
 void RhsMls2DAxisymmetric(benchmark::State& s) { rhsPass<2>(s, 1, kMls); }
 void RhsMls3D(benchmark::State& s) { rhsPass<3>(s, 0, kMls); }
 void RhsConservative2DAxisymmetric(benchmark::State& s) { rhsPass<2>(s, 1, kConservative); }
@@ -52,6 +58,11 @@ BENCHMARK(RhsMls1DPlanar)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(RhsMls3D)
+    ->ArgNames({"N", "omp"})
+    ->ArgsProduct({{10000, 100000, 1000000}, {1, 2}})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(RhsMlsConservative2DAxisymmetric)
     ->ArgNames({"N", "omp"})
     ->ArgsProduct({{10000, 100000, 1000000}, {1, 2}})
     ->UseRealTime()

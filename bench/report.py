@@ -31,12 +31,15 @@ FAMILY_LABEL = {
     "RhsMls2DAxisymmetric": "MLS RHS, 2D axisymmetric",
     "RhsMls3D": "MLS RHS, 3D",
     "RhsConservative2DAxisymmetric": "conservative RHS, 2D axisymmetric",
+    "RhsMlsConservative2DAxisymmetric": "conservative MLS RHS (two passes), 2D axisymmetric",
     "CellListBuild1D": "cell-list build, 1D",
     "CellListBuild2D": "cell-list build, 2D",
     "CellListBuild3D": "cell-list build, 3D",
 }
 E2E_LABEL = {"tnt_slab": "TNT slab, N = 1000 (1D)", "sep_coarse": "SEP charge, dx = 1 mm (2D r-z)",
-             "sep_full": "SEP charge, dx = 0.5 mm (2D r-z)"}
+             "sep_full": "SEP charge, dx = 0.5 mm (2D r-z)",
+             "sep_coarse_mls": "SEP charge, dx = 1 mm, the paper's MLS form (2D r-z)",
+             "sep_full_mls": "SEP charge, dx = 0.5 mm, the paper's MLS form (2D r-z)"}
 
 
 def read_micro(path):
@@ -299,8 +302,9 @@ def plot(micro, path):
 
     fig, ax = plt.subplots(figsize=(9, 4.8))
     styles = {1: "o-", 2: "s--"}  # line style per thread count, colour per pass
-    families = ["RhsMls2DAxisymmetric", "RhsMls1DPlanar", "RhsMls3D", "RhsConservative2DAxisymmetric"]
-    for colour, fam in zip(["C0", "C2", "C4", "C3"], families):
+    families = ["RhsMls2DAxisymmetric", "RhsMls1DPlanar", "RhsMls3D", "RhsConservative2DAxisymmetric",
+                "RhsMlsConservative2DAxisymmetric"]
+    for colour, fam in zip(["C0", "C2", "C4", "C3", "C1"], families):
         for t in (1, 2):
             rs = sorted((r for r in micro if r["family"] == fam and r["threads"] == t), key=lambda r: r["particles"])
             if rs:

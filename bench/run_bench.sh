@@ -71,9 +71,12 @@ if [[ ${BENCH_E2E:-1} != 0 ]]; then
   # about a second) is repeated; its loops are below the parallel threshold (2048 particles,
   # src/core/parallel.hpp), so it runs serially on either count.
   for t in 1 2; do e2e tnt_slab "$t" 3 cases/tnt_slab.toml particles.dx=1e-4; done
+  # The SEP case in its own formulation (conservative MLS) and in the paper's MLS form.
   for t in 1 2; do e2e sep_coarse "$t" 1 cases/sep_cylinder.toml particles.dx=1e-3; done
+  e2e sep_coarse_mls 2 1 cases/sep_cylinder.toml particles.dx=1e-3 solver.formulation=mls
   if [[ $quick != 1 ]]; then
     for t in 1 2; do e2e sep_full "$t" 1 cases/sep_cylinder.toml; done  # its own dx = 0.5 mm
+    e2e sep_full_mls 2 1 cases/sep_cylinder.toml solver.formulation=mls
   fi
 fi
 
