@@ -470,6 +470,18 @@ void readBoundaries(const TableReader& root, CaseSpec& c) {
   }
 }
 
+/// A point given under `key` of table t (a gauge's position, a probe's end) must lie in the
+/// domain, axis by axis; the error names the element that does not.
+void checkWithinDomain(const TableReader& t, const char* key, const std::vector<double>& x, const CaseSpec& c) {
+  const auto axes = axisNames(c.geometry.type);
+  for (std::size_t k = 0; k < x.size(); ++k)
+    if (x[k] < c.geometry.min[k] || x[k] > c.geometry.max[k])
+      t.failElement(key, k,
+                    fmt::format("must lie within the domain along {}, [{}, {}] (geometry.min, geometry.max), got {}",
+                                axes[k], formatNumber(c.geometry.min[k]), formatNumber(c.geometry.max[k]),
+                                formatNumber(x[k])));
+}
+
 /// A name that becomes part of the file name `file` (gauge_<name>.csv): letters, digits,
 /// '_', '-' and '.', not starting with '.'.
 void checkFileNamePart(const TableReader& t, std::string_view key, const std::string& name, const std::string& file) {
@@ -517,6 +529,7 @@ void readExtras(const TableReader& root, CaseSpec& c) {
       checkFileNamePart(t, "name", g.name, "gauge_" + g.name + ".csv");
       if (g.name == "summary") t.fail("name", "'summary' is taken: gauge_summary.csv is the summary of all gauges");
       g.position = t.requireNumbers("position", c.geometry.min.size(), perAxis(c.geometry.type));
+      checkWithinDomain(t, "position", g.position, c);
       for (const auto& other : c.gauges)
         if (other.name == g.name) t.fail("name", "a gauge of this name exists already");
       c.gauges.push_back(g);
@@ -531,7 +544,6 @@ void readProbes(const TableReader& root, CaseSpec& c) {
   const toml::array* arr = node->as_array();
   if (!arr) root.fail("probes", "expected an array of tables ([[probes]]), got " + describeNode(*node));
   const auto dim = c.geometry.min.size();
-  const auto axes = axisNames(c.geometry.type);
   for (std::size_t i = 0; i < arr->size(); ++i) {
     const toml::node& el = *arr->get(i);
     if (!el.is_table()) root.failElement("probes", i, "expected a table, got " + describeNode(el));
@@ -544,16 +556,8 @@ void readProbes(const TableReader& root, CaseSpec& c) {
       if (other.name == p.name) t.fail("name", "a probe of this name exists already");
     p.start = t.requireNumbers("start", dim, perAxis(c.geometry.type));
     p.end = t.requireNumbers("end", dim, perAxis(c.geometry.type));
-    for (const char* key : {"start", "end"}) {
-      const auto& x = std::string_view(key) == "start" ? p.start : p.end;
-      for (std::size_t k = 0; k < dim; ++k)
-        if (x[k] < c.geometry.min[k] || x[k] > c.geometry.max[k])
-          t.failElement(key, k,
-                        fmt::format("must lie within the domain along {}, [{}, {}] (geometry.min, geometry.max), "
-                                    "got {}",
-                                    axes[k], formatNumber(c.geometry.min[k]), formatNumber(c.geometry.max[k]),
-                                    formatNumber(x[k])));
-    }
+    checkWithinDomain(t, "start", p.start, c);
+    checkWithinDomain(t, "end", p.end, c);
     if (p.start == p.end) t.fail("end", "must differ from start (a probe is a line)");
     if (!t.has("points")) t.fail("points", "missing required key in [" + t.path() + "]");
     p.points = static_cast<int>(t.integer("points", 0, Range::between(2.0, true, 10000.0, true)));

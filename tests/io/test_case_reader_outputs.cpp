@@ -227,6 +227,13 @@ TEST(CaseReaderOutputs, ProbeErrorsNameTheKey) {
   const CaseError summary = errorOf(replaced(kRz, "name = \"g1\"", "name = \"summary\""));
   EXPECT_EQ(summary.key(), "gauges[0].name");
   EXPECT_EQ(summary.reason(), "'summary' is taken: gauge_summary.csv is the summary of all gauges");
+
+  // A gauge outside the domain could only ever report the ambient state: refused, per axis.
+  const std::string outG = replaced(kRz, "position = [0.01, 0.0]", "position = [0.01, -0.02]");
+  const CaseError g = errorOf(outG);
+  EXPECT_EQ(g.key(), "gauges[0].position[1]");
+  EXPECT_EQ(g.line(), lineAt(outG, "position = [0.01, -0.02]"));
+  EXPECT_EQ(g.reason(), "must lie within the domain along z, [-0.01, 0.03] (geometry.min, geometry.max), got -0.02");
 }
 
 }  // namespace
