@@ -94,6 +94,32 @@ struct NeighbourCache {
   }
 };
 
+/// The neighbours of x within `radius` = 2 h (invH = 1/h) cached in nb, and M = Σ w q qᵀ
+/// summed over them; when they do not fit the cache (nb.overflow) M is summed over a fresh
+/// sweep of the cells instead. Returns the pairs summed (x's own particle included).
+template <int D>
+inline std::size_t gatherMoments(const Particles<D>& P, const CellList<D>& cells, const Vec<D>& x, double invH,
+                                 double radius, NeighbourCache<D>& nb, MomentMatrix<D>& mm) {
+  const double supp2 = radius * radius;
+  cells.forEachCandidateRun(x, radius, [&](const std::uint32_t* first, const std::uint32_t* last) {
+    nb.keepWithin(cells, x, supp2, first, last);
+  });
+  if (!nb.overflow) {
+    nb.weighAndSumMoments(invH, mm);
+    return static_cast<std::size_t>(nb.count);
+  }
+  std::size_t pairs = 0;
+  cells.forEachCandidate(x, radius, [&](std::uint32_t j) {
+    Vec<D> dx;
+    for (int k = 0; k < D; ++k) dx[k] = P.x[k][j] - x[k];
+    const double r2 = norm2(dx);
+    if (r2 >= supp2) return;
+    mm.add(invH * dx, CubicSpline<D>::shape(std::sqrt(r2) * invH));
+    ++pairs;
+  });
+  return pairs;
+}
+
 /// The pair sums of the common case (MLS gradients, every neighbour cached), as flat
 /// loops: gather the neighbours' fields, then one branch-free loop the compiler can
 /// vectorise (the viscous term is ρ̄ μ (α c̄ + β|μ|) with μ = 0 for receding pairs, so it

@@ -77,24 +77,7 @@ inline std::size_t mlsParticleRhs(Particles<D>& P, const CellList<D>& cells, con
 
   detail::NeighbourCache<D> nb;
   Mm mm;
-  cells.forEachCandidateRun(xi, radius, [&](const std::uint32_t* first, const std::uint32_t* last) {
-    nb.keepWithin(cells, xi, supp2, first, last);
-  });
-  std::size_t pairs = 0;
-  if (!nb.overflow) {
-    nb.weighAndSumMoments(invH, mm);
-    pairs = static_cast<std::size_t>(nb.count);
-  } else {
-    // Too many candidates to cache: sum M_i over a fresh sweep.
-    cells.forEachCandidate(xi, radius, [&](std::uint32_t j) {
-      Vec<D> dx;
-      for (int k = 0; k < D; ++k) dx[k] = P.x[k][j] - xi[k];
-      const double r2 = norm2(dx);
-      if (r2 >= supp2) return;
-      mm.add(invH * dx, Kernel::shape(std::sqrt(r2) * invH));
-      ++pairs;
-    });
-  }
+  const std::size_t pairs = detail::gatherMoments(P, cells, xi, invH, radius, nb, mm);
   // Calls g(j, dx, r², w) for every neighbour within the support, from the cache or, for a
   // particle with too many, from a second sweep of its cells.
   auto forEachNeighbour = [&](auto&& g) {

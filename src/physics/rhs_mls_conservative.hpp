@@ -4,6 +4,7 @@
 // divergence.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -69,6 +70,7 @@ class ConservativeMlsRhs {
     const auto ln = static_cast<long>(n), nReal = static_cast<long>(P.nReal);
 #pragma omp parallel for schedule(dynamic, 256) if (ln > kParallelThreshold)
     for (long k = 0; k < ln; ++k) gradientRowsOf(P, cells, opt, static_cast<std::size_t>(k));
+    anyIll_ = std::find(ill_.begin(), ill_.end(), std::uint8_t{1}) != ill_.end();
     // The largest h each particle can meet within 2 h_max: its pairs reach no further than
     // 2 max(h_i, that), which keeps the water's sweeps small beside the expanded products.
     cells.maxNearby(P.h, cells.defaultRadius(), hNear_, cellMax_, nearMax_);
@@ -88,22 +90,9 @@ class ConservativeMlsRhs {
     using Kernel = CubicSpline<D>;
     const Vec<D> xk = P.position(k);
     const double invH = 1.0 / P.h[k];
-    const double radius = Kernel::kSupport * P.h[k], supp2 = radius * radius;
     MomentMatrix<D> mm;
     detail::NeighbourCache<D> nb;
-    cells.forEachCandidateRun(xk, radius, [&](const std::uint32_t* first, const std::uint32_t* last) {
-      nb.keepWithin(cells, xk, supp2, first, last);
-    });
-    if (!nb.overflow) {
-      nb.weighAndSumMoments(invH, mm);
-    } else {
-      cells.forEachCandidate(xk, radius, [&](std::uint32_t j) {
-        Vec<D> dx;
-        for (int a = 0; a < D; ++a) dx[a] = P.x[a][j] - xk[a];
-        const double r2 = norm2(dx);
-        if (r2 < supp2) mm.add(invH * dx, Kernel::shape(std::sqrt(r2) * invH));
-      });
-    }
+    detail::gatherMoments(P, cells, xk, invH, Kernel::kSupport * P.h[k], nb, mm);
     const double cond = mm.invert();
     ill_[k] = cond <= opt.conditionLimit ? 0 : 1;
     const auto G = mm.gradientRows(invH);
@@ -144,7 +133,7 @@ class ConservativeMlsRhs {
       nb.keepWithin(cells, xi, reach * reach, first, last);
     });
     bool simple = !generalOnly_ && !nb.overflow && ill_[i] == 0;
-    for (int c = 0; simple && c < nb.count; ++c) simple = ill_[nb.j[c]] == 0;
+    for (int c = 0; simple && anyIll_ && c < nb.count; ++c) simple = ill_[nb.j[c]] == 0;
     if (!simple) return pairSumsGeneral(P, cells, opt, visc, i);
     return pairSumsCached(P, opt, visc, i, nb);
   }
@@ -315,6 +304,7 @@ class ConservativeMlsRhs {
   std::vector<double> planeVolume_;    ///< the fallback's in-plane volume
   std::vector<double> hNear_;          ///< the largest h within 2 h_max of each particle
   std::vector<double> cellMax_, nearMax_;  ///< scratch of CellList::maxNearby
+  bool anyIll_ = false;  ///< some particle is on the fallback (else no neighbour needs checking)
   bool generalOnly_ = false;
 };
 
