@@ -96,7 +96,16 @@ struct SolverSpec {
   Formulation formulation = Formulation::Mls;
   /// Above this 1-norm condition estimate of M_i the particle falls back to the kernel gradient.
   double mlsConditionLimit = 1e8;
+  /// mls_conservative only: where the neighbours sample the support worse than this in
+  /// some direction (κ, MomentMatrix::samplingQuality at h/1.6) a compressing h stops
+  /// shrinking; between it and it + 0.1 it shrinks proportionally slower; 0 turns it off.
+  double hSamplingFloor = 0.0;
 };
+
+/// The default of solver.h_sampling_floor: on for the conservative MLS form, whose
+/// antisymmetrised pair force needs a support that spans the rows across a uniaxial
+/// compression (docs/theory.md), off for the others.
+inline double defaultHSamplingFloor(Formulation f) { return f == Formulation::MlsConservative ? 0.8 : 0.0; }
 
 /// Monaghan-type artificial viscosity coefficients (paper Eq. 7); pairs use the mean.
 struct ViscositySpec {

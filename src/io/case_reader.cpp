@@ -179,13 +179,23 @@ ParticlesSpec readParticles(const TableReader& root, const GeometrySpec& geometr
 SolverSpec readSolver(const TableReader& root) {
   SolverSpec spec;
   const auto s = root.optionalTable("solver");
-  if (!s) return spec;
-  s->allowOnly({"formulation", "mls_condition_limit"});
+  if (!s) {
+    spec.hSamplingFloor = defaultHSamplingFloor(spec.formulation);
+    return spec;
+  }
+  s->allowOnly({"formulation", "mls_condition_limit", "h_sampling_floor"});
   const std::string formulation = s->choice("formulation", {"mls", "conservative", "mls_conservative"}, "mls");
   for (const auto f : {Formulation::Mls, Formulation::Conservative, Formulation::MlsConservative})
     if (formulation == formulationName(f)) spec.formulation = f;
   spec.mlsConditionLimit =
       s->number("mls_condition_limit", spec.mlsConditionLimit, Range::above(1.0));
+  spec.hSamplingFloor = s->number("h_sampling_floor", defaultHSamplingFloor(spec.formulation),
+                                  Range::between(0.0, true, 0.9, true));
+  if (spec.hSamplingFloor > 0.0 && spec.formulation != Formulation::MlsConservative)
+    s->fail("h_sampling_floor",
+            fmt::format("applies only to formulation = \"mls_conservative\" (this case uses \"{}\"); set 0 or "
+                        "leave it out",
+                        formulationName(spec.formulation)));
   return spec;
 }
 

@@ -128,6 +128,7 @@ std::string resolvedCaseToml(const CaseSpec& c) {
   toml::table solver;
   solver.insert("formulation", formulationName(c.solver.formulation));
   solver.insert("mls_condition_limit", c.solver.mlsConditionLimit);
+  solver.insert("h_sampling_floor", c.solver.hSamplingFloor);
   root.insert("solver", std::move(solver));
 
   toml::table materials;

@@ -1,6 +1,7 @@
 // Moving-least-squares gradients with a linear basis (DESIGN §2, paper Eq. 4).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <utility>
@@ -86,6 +87,28 @@ struct MomentMatrix {
     return g;
   }
 
+  /// How well the neighbours sample the support in its worst direction:
+  ///   κ = λ_min(C) / σ²,   C = M₂/m₀ − (m₁/m₀)(m₁/m₀)ᵀ,
+  /// the smallest eigenvalue of the neighbours' w-weighted covariance (in units of h²; m₀,
+  /// m₁, M₂ the blocks of M) over its continuum value σ² = ∫w q_x² / ∫w, which is 1/3,
+  /// 31/98 and 3/10 for the cubic spline in 1, 2 and 3D. κ ≈ 1 when the neighbours are
+  /// spread at a spacing below ~0.9 h in every direction (0.97–1.01 on lattices and lightly
+  /// disordered sets at h = 1.2–2 spacings); it falls towards 0 as the spacing along some
+  /// direction approaches 2 h, where no neighbour row is left in the support (0.77 at a
+  /// spacing of 1.25 h, 0.45 at 1.43 h, 0.10 at 1.67 h). Call before or after invert() (M is kept).
+  double samplingQuality() const {
+    constexpr double kSigma2 = D == 1 ? 1.0 / 3.0 : (D == 2 ? 31.0 / 98.0 : 0.3);
+    const double m0 = m[0];
+    if (!(m0 > 0.0)) return 0.0;
+    double c[D][D];
+    for (int a = 0; a < D; ++a)
+      for (int b = a; b < D; ++b) {
+        const double mean = m[a + 1] * m[b + 1] / (m0 * m0);
+        c[a][b] = c[b][a] = m[(a + 1) * N + b + 1] / m0 - mean;
+      }
+    return smallestEigenvalue(c) / kSigma2;
+  }
+
   /// Row k + 1 of M⁻¹ times 1/h: ∇φ_j(x_i)_k = w_ij Σ_b G[k][b] q_j[b] (after invert()).
   std::array<Basis, D> gradientRows(double invH) const {
     std::array<Basis, D> g;
@@ -102,6 +125,31 @@ struct MomentMatrix {
   }
 
  private:
+  /// The smallest eigenvalue of a symmetric D×D matrix: directly in 1D, from the
+  /// quadratic in 2D, by the trigonometric form of the cubic's roots in 3D (Smith 1961,
+  /// Comm. ACM 4:168).
+  static double smallestEigenvalue(const double (&c)[D][D]) {
+    if constexpr (D == 1) {
+      return c[0][0];
+    } else if constexpr (D == 2) {
+      const double mean = 0.5 * (c[0][0] + c[1][1]), half = 0.5 * (c[0][0] - c[1][1]);
+      return mean - std::sqrt(half * half + c[0][1] * c[0][1]);
+    } else {
+      const double p1 = c[0][1] * c[0][1] + c[0][2] * c[0][2] + c[1][2] * c[1][2];
+      const double q = (c[0][0] + c[1][1] + c[2][2]) / 3.0;
+      const double d0 = c[0][0] - q, d1 = c[1][1] - q, d2 = c[2][2] - q;
+      const double p2 = d0 * d0 + d1 * d1 + d2 * d2 + 2.0 * p1;
+      if (!(p2 > 0.0)) return q;
+      const double p = std::sqrt(p2 / 6.0);
+      // det((C − qI)/p) / 2, clamped to [−1, 1] against round-off.
+      const double b00 = d0 / p, b11 = d1 / p, b22 = d2 / p, b01 = c[0][1] / p, b02 = c[0][2] / p, b12 = c[1][2] / p;
+      double r = 0.5 * (b00 * (b11 * b22 - b12 * b12) - b01 * (b01 * b22 - b12 * b02) + b02 * (b01 * b12 - b11 * b02));
+      r = std::clamp(r, -1.0, 1.0);
+      const double phi = std::acos(r) / 3.0;
+      return q + 2.0 * p * std::cos(phi + 2.0 * M_PI / 3.0);  // the smallest of the three
+    }
+  }
+
   static double oneNorm(const std::array<double, N * N>& a) {
     double norm = 0.0;
     for (int c = 0; c < N; ++c) {

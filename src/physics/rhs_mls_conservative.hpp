@@ -56,6 +56,9 @@ class ConservativeMlsRhs {
   /// Below r = kAxisZone · h the hoop force is the exact discrete one (see above): the
   /// axis mirrors reach 2 h, and their own supports another 2 h.
   static constexpr double kAxisZone = 4.0;
+  /// The sampling quality of the smoothing-length floor is measured at h/kSamplingScale,
+  /// and a compressing h shrinks at the full rate from floor + kSamplingBand up.
+  static constexpr double kSamplingScale = 1.6, kSamplingBand = 0.1;
 
   /// Take the general (one pair at a time) path for every particle: for the tests.
   void useGeneralPathOnly(bool on) { generalOnly_ = on; }
@@ -64,6 +67,7 @@ class ConservativeMlsRhs {
     const std::size_t n = P.size();
     rows_.resize(n * kRow);
     ill_.resize(n);
+    kappa_.resize(n);
     volume_.resize(n);
     planeVolume_.resize(n);
     std::size_t fallbacks = 0, pairs = 0;
@@ -95,11 +99,27 @@ class ConservativeMlsRhs {
     detail::gatherMoments(P, cells, xk, invH, Kernel::kSupport * P.h[k], nb, mm);
     const double cond = mm.invert();
     ill_[k] = cond <= opt.conditionLimit ? 0 : 1;
+    kappa_[k] = D > 1 && k < P.nReal && opt.hSamplingFloor > 0.0 ? samplingQualityAt(nb, kSamplingScale * invH) : 1.0;
     const auto G = mm.gradientRows(invH);
     for (int a = 0; a < D; ++a)
       for (int b = 0; b <= D; ++b) rows_[k * kRow + a * (D + 1) + b] = G[a][b];
     volume_[k] = P.m[k] / P.rho[k];
     planeVolume_[k] = detail::planeVolume(P, k, opt.alpha);
+  }
+
+  /// κ of the cached neighbours weighed with the kernel at the smoothing length 1/invH
+  /// (MomentMatrix::samplingQuality); 1 (no limit) when they did not fit the cache, which
+  /// happens only when h spans many spacings, so that the support is well sampled.
+  static double samplingQualityAt(const detail::NeighbourCache<D>& nb, double invH) {
+    if (nb.overflow) return 1.0;
+    MomentMatrix<D> mm;
+    for (int c = 0; c < nb.count; ++c) {
+      Vec<D> s;
+      for (int a = 0; a < D; ++a) s[a] = nb.dx[a][c] * invH;
+      const double q = std::sqrt(nb.r2[c]) * invH;
+      if (q < 2.0) mm.add(s, CubicSpline<D>::shape(q));
+    }
+    return mm.samplingQuality();
   }
 
   /// g_k(j) = ∇φ_j(x_k) for the pair at s = x_j − x_k, r = |s| (zero outside 2 h_k).
@@ -246,11 +266,26 @@ class ConservativeMlsRhs {
     for (int k = 0; k < D; ++k) P.a[k][i] = force[k] / mi;
     P.a[0][i] += hoopForce / mi;
     P.de[i] = (work - vr * hoopForce) / mi;
-    P.dh[i] = hi / D * divV;
+    P.dh[i] = smoothingRate(opt, i, hi / D * divV);
     P.maxMu[i] = maxMu;
     P.boundaryPower[i] = boundary;
     P.fallback[i] = ill_[i];
     return pairs;
+  }
+
+  /// ḣ_i: the paper's (h/d) ∇·v (DESIGN §2), except that a compressing h shrinks slower
+  /// where the support samples some direction poorly, and not at all where it is worse than
+  /// the floor κ_f:  ḣ = (h/d) ∇·v · clamp((κ_i − κ_f)/0.1, 0, 1)  when ∇·v < 0.
+  /// Why: under a uniaxial compression the isotropic rule shrinks h with the area, below the
+  /// unchanged spacing across the compression, and the antisymmetrised pair force is then
+  /// unstable across the rows (a Noh cylinder run as an (r, z) slab loses its z-symmetry,
+  /// docs/theory.md). κ_i is measured with the kernel at h_i/1.6 (1.6 the usual h/dx), so
+  /// the floor κ_f = 0.8 holds h ≳ 1.3 times the largest local spacing; an isotropic
+  /// compression of a well-sampled set (κ ≈ 1) is not affected. Not in 1D, where the
+  /// compression has no across and h ∝ 1/ρ follows the spacing exactly.
+  double smoothingRate(const RhsOptions& opt, std::size_t i, double rate) const {
+    if (D == 1 || !(rate < 0.0) || opt.hSamplingFloor <= 0.0) return rate;
+    return rate * std::clamp((kappa_[i] - opt.hSamplingFloor) / kSamplingBand, 0.0, 1.0);
   }
 
   /// Pass 2, the general path: every candidate swept again, shape gradients one by one.
@@ -300,6 +335,7 @@ class ConservativeMlsRhs {
 
   std::vector<double> rows_;           ///< G_k, D × (D + 1) per particle
   std::vector<std::uint8_t> ill_;      ///< 1: particle k uses the kernel gradient
+  std::vector<double> kappa_;          ///< MLS sampling quality of particle k (MomentMatrix::samplingQuality)
   std::vector<double> volume_;         ///< V_k = m_k/ρ_k
   std::vector<double> planeVolume_;    ///< the fallback's in-plane volume
   std::vector<double> hNear_;          ///< the largest h within 2 h_max of each particle

@@ -12,6 +12,9 @@ struct RhsOptions {
   double conditionLimit = 1e8;  ///< MLS fallback threshold on the condition estimate
   /// Below r = axisEpsilon·h the hoop term uses the limit v_r/r → ∂v_r/∂r (DESIGN §2).
   double axisEpsilon = 0.01;
+  /// The conservative MLS form's floor on a compressing h's sampling quality κ
+  /// (SolverSpec::hSamplingFloor; 0: off).
+  double hSamplingFloor = 0.0;
   ViscosityTable viscosity;
 };
 

@@ -64,6 +64,7 @@ class Simulation {
       burnSpeed_[static_cast<std::size_t>(explosives_[k].material)] = explosives_[k].burn.velocity;
     }
     opt_.conditionLimit = c.solver.mlsConditionLimit;
+    opt_.hSamplingFloor = c.solver.hSamplingFloor;
     limits_ = TimeStepLimits{c.time.cfl, c.time.accelFactor};
 
     std::vector<MirrorPlane> planes;

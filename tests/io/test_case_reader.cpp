@@ -273,6 +273,22 @@ TEST(CaseReader, OverridesAreAppliedBeforeValidation) {
       Formulation::Conservative);
 }
 
+TEST(CaseReader, SmoothingLengthSamplingFloorFollowsTheFormulation) {
+  // On by default for the conservative MLS form only, and refused for the others.
+  EXPECT_EQ(readCaseText(kSod, "sod.toml", {}).solver.hSamplingFloor, 0.0);
+  EXPECT_EQ(readCaseText(kSod, "sod.toml", {"solver.formulation=mls_conservative"}).solver.hSamplingFloor, 0.8);
+  const std::string noSolver = replaced(kSod, "[solver]\nformulation = \"mls\"\n", "");
+  EXPECT_EQ(readCaseText(noSolver, "sod.toml", {}).solver.hSamplingFloor, 0.0);
+  EXPECT_EQ(readCaseText(kSod, "sod.toml", {"solver.formulation=mls_conservative", "solver.h_sampling_floor=0"})
+                .solver.hSamplingFloor,
+            0.0);
+  const CaseError other = errorOf(kSod, {"solver.h_sampling_floor=0.8"});
+  EXPECT_EQ(other.key(), "solver.h_sampling_floor");
+  EXPECT_TRUE(contains(other.what(), "applies only to formulation = \"mls_conservative\"")) << other.what();
+  const CaseError range = errorOf(kSod, {"solver.formulation=mls_conservative", "solver.h_sampling_floor=1.2"});
+  EXPECT_EQ(range.key(), "solver.h_sampling_floor");
+}
+
 TEST(CaseReader, OverriddenValuesGoThroughTheSameValidation) {
   const CaseError e = errorOf(kSod, {"regions.1.density=-1"});
   EXPECT_EQ(e.source(), "--set");

@@ -203,5 +203,63 @@ TEST(MlsMomentMatrix, AddFillsUpperTriangleAndInvertMirrorsIt) {
     }
 }
 
+/// κ of a particle at the origin of a D-dimensional lattice with spacing `dx[k]` along
+/// axis k, rotated by `angle` in the first plane, weighed at smoothing length h.
+template <int D>
+double latticeSamplingQuality(const std::array<double, D>& dx, double h, double angle = 0.0) {
+  MomentMatrix<D> mm;
+  std::array<int, D> n{};
+  for (int k = 0; k < D; ++k) n[k] = static_cast<int>(std::ceil(2.0 * h / dx[k]));
+  std::array<int, D> idx{};
+  for (int k = 0; k < D; ++k) idx[k] = -n[k];
+  while (true) {
+    Vec<D> s;
+    for (int k = 0; k < D; ++k) s[k] = idx[k] * dx[k] / h;
+    if constexpr (D > 1) {
+      const double a = s[0], b = s[1];
+      s[0] = std::cos(angle) * a - std::sin(angle) * b;
+      s[1] = std::sin(angle) * a + std::cos(angle) * b;
+    }
+    const double q = norm(s);
+    if (q < 2.0) mm.add(s, CubicSpline<D>::shape(q));
+    int k = 0;  // the next lattice site: an odometer over the D indices
+    for (; k < D; ++k) {
+      if (++idx[k] <= n[k]) break;
+      idx[k] = -n[k];
+    }
+    if (k == D) break;
+  }
+  return mm.samplingQuality();
+}
+
+TEST(MlsSamplingQuality, IsOneOnWellSampledLatticesInEveryDimension) {
+  // The discrete second moments of a lattice at h = 1.6 dx are the continuum ones to the
+  // quadrature error of a smooth kernel (python check of the sums: 1.003 in 2D): 2 %.
+  EXPECT_NEAR(latticeSamplingQuality<1>({1.0}, 1.6), 1.0, 0.02);
+  EXPECT_NEAR(latticeSamplingQuality<2>({1.0, 1.0}, 1.6), 1.0, 0.02);
+  EXPECT_NEAR(latticeSamplingQuality<3>({1.0, 1.0, 1.0}, 1.6), 1.0, 0.02);
+  // Rotating the lattice changes the sums but not their quality (the measure is the
+  // covariance's smallest eigenvalue, not a per-axis moment).
+  EXPECT_NEAR(latticeSamplingQuality<2>({1.0, 1.0}, 1.6, 0.4), 1.0, 0.02);
+  EXPECT_NEAR(latticeSamplingQuality<3>({1.0, 1.0, 1.0}, 1.6, 0.7), 1.0, 0.02);
+}
+
+TEST(MlsSamplingQuality, FallsWhereOneDirectionIsSparse) {
+  // Rows compressed 4× along x, unchanged along z: at h = 0.6 dz only the particle's own
+  // row and the rows at ±dz (q = 1.67) are in the support: κ = 0.105 (python check of the
+  // sums). At h = 0.7 dz it is 0.450, at 0.8 dz 0.770, from 0.9 dz on above 0.94.
+  const double k06 = latticeSamplingQuality<2>({0.25, 1.0}, 0.6), k07 = latticeSamplingQuality<2>({0.25, 1.0}, 0.7);
+  const double k08 = latticeSamplingQuality<2>({0.25, 1.0}, 0.8), k10 = latticeSamplingQuality<2>({0.25, 1.0}, 1.0);
+  EXPECT_NEAR(k06, 0.105, 0.002);
+  EXPECT_NEAR(k07, 0.450, 0.002);
+  EXPECT_NEAR(k08, 0.770, 0.002);
+  EXPECT_NEAR(k10, 1.0, 0.02);
+  // The same in any orientation, and in 3D with one sparse axis.
+  EXPECT_NEAR(latticeSamplingQuality<2>({0.25, 1.0}, 0.7, 0.9), k07, 0.03);
+  EXPECT_LT(latticeSamplingQuality<3>({0.25, 0.25, 1.0}, 0.6, 0.3), 0.2);
+  // A lone row (no neighbour across it at all) has no spread across: κ = 0.
+  EXPECT_NEAR(latticeSamplingQuality<2>({0.25, 1.0}, 0.45), 0.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace undex

@@ -181,6 +181,69 @@ TEST(ConservativeMls, EqualsThePapersFormWhereGradientsAreAntisymmetric) {
   EXPECT_EQ(compared, 36);
 }
 
+TEST(ConservativeMls, CompressingSmoothingLengthKeepsRowsInItsSupport) {
+  // A lattice compressed 4× along x (spacing dx/4) with the spacing dx along z unchanged,
+  // h = 0.8 dx (what ḣ = (h/2)∇·v leaves of 1.6 dx after that compression), still
+  // compressing along x. The paper's rule would go on shrinking h; with the sampling floor
+  // the support already misses the rows along z (κ at h/1.6 is 0: only a particle's own
+  // row lies within 2 · 0.5 dx), so h must hold. An isotropic lattice at h = 1.6 dx under
+  // an isotropic compression (κ ≈ 1) keeps the paper's rate exactly.
+  const int nx = 48, nz = 24;  // the anisotropic lattice spans 12 × 24 dx, the isotropic 48 × 24
+  auto lattice = [&](double sx, double sz, double h, double rate, bool isotropic) {
+    Particles<2> P;
+    P.resizeState(static_cast<std::size_t>(nx * nz));
+    for (int s = 0; s < nx * nz; ++s) {
+      const auto u = static_cast<std::size_t>(s);
+      P.x[0][u] = (s % nx + 0.5) * sx;
+      P.x[1][u] = (s / nx + 0.5) * sz;
+      P.v[0][u] = -rate * P.x[0][u];
+      P.v[1][u] = isotropic ? -rate * P.x[1][u] : 0.0;
+      P.rho[u] = 1000.0;
+      P.p[u] = 1e9;
+      P.c[u] = 1500.0;
+      P.e[u] = 1e5;
+      P.h[u] = h;
+      P.m[u] = 1000.0 * sx * sz;
+      P.mat[u] = 0;
+    }
+    P.nReal = P.size();
+    P.resizeDerivatives();
+    return P;
+  };
+  auto rates = [&](Particles<2>& P, double floor, double sx, double sz) {
+    RhsOptions opt = twoMaterials(0);
+    opt.hSamplingFloor = floor;
+    CellList<2> cells;
+    cells.build(P.x, P.size(), 1.4 * P.h[0], 2.0 * P.h[0]);
+    ConservativeMlsRhs<2> rhs;
+    rhs.compute(P, cells, opt);
+    std::vector<double> dh;  // the interior, 4 h from the lattice's edges
+    const double xMax = nx * sx, zMax = nz * sz;
+    for (std::size_t i = 0; i < P.nReal; ++i)
+      if (P.x[0][i] > 4 * P.h[i] && P.x[0][i] < xMax - 4 * P.h[i] && P.x[1][i] > 4 * P.h[i] &&
+          P.x[1][i] < zMax - 4 * P.h[i])
+        dh.push_back(P.dh[i]);
+    return dh;
+  };
+  const double rate = 1e3;  // 1/s
+  auto A = lattice(0.25 * kDx, kDx, 0.8 * kDx, rate, false);
+  auto B = A;
+  const auto held = rates(A, 0.8, 0.25 * kDx, kDx), paper = rates(B, 0.0, 0.25 * kDx, kDx);
+  ASSERT_GT(held.size(), 20u);
+  for (std::size_t k = 0; k < held.size(); ++k) {
+    EXPECT_EQ(held[k], 0.0) << k;
+    // ∇·v = −rate exactly (MLS reproduces a linear field): ḣ = −h rate / 2.
+    EXPECT_NEAR(paper[k], -0.5 * 0.8 * kDx * rate, 1e-9 * 0.8 * kDx * rate) << k;
+  }
+  auto C = lattice(kDx, kDx, 1.6 * kDx, rate, true);
+  auto E = C;
+  const auto iso = rates(C, 0.8, kDx, kDx), isoPaper = rates(E, 0.0, kDx, kDx);
+  ASSERT_GT(iso.size(), 20u);
+  for (std::size_t k = 0; k < iso.size(); ++k) {
+    EXPECT_EQ(iso[k], isoPaper[k]) << k;
+    EXPECT_NEAR(iso[k], -1.6 * kDx * rate, 1e-9 * 1.6 * kDx * rate) << k;  // (h/2)(−2 rate)
+  }
+}
 
 TEST(ConservativeMls, KernelGradientFallbackStaysConservative) {
   // A condition limit every M_i exceeds puts every particle on the kernel gradient (and

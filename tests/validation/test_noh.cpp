@@ -124,11 +124,13 @@ INSTANTIATE_TEST_SUITE_P(Noh, NohValidation, ::testing::ValuesIn(kCases), [](con
   return fmt::format("{}_{}", param.param.alpha == 1 ? "cylindrical" : "spherical", param.param.formulation);
 });
 
-// 2D axisymmetric with no z-dependence must reproduce 1D cylindrical. MLS only: the
-// conservative form in 2D axisymmetric geometry goes unstable at the axis-wall corner on
-// this problem (a known open problem, see docs/theory.md).
+// 2D axisymmetric with no z-dependence must reproduce 1D cylindrical, in the paper's MLS
+// form and in the conservative one (whose smoothing length keeps the rows along z in its
+// support, solver.h_sampling_floor; without it the slab loses its z-symmetry). Not the
+// conservative SPH form: it goes unstable at the axis-wall corner on this problem (a known
+// open problem, docs/theory.md).
 TEST(NohValidation, AxisymmetricSlabMatchesCylindrical) {
-  for (const char* f : {"mls"}) {
+  for (const char* f : {"mls", "mls_conservative"}) {
     const std::vector<std::string> set{"particles.dx=0.005", fmt::format("solver.formulation=\"{}\"", f)};
     Simulation<1> line(loadCase("noh_cylindrical.toml", set));
     auto slabCase = loadCase("noh_cylinder_rz.toml", set);

@@ -107,26 +107,35 @@ def validate(ctx):
                                     fmt=".2e", bfmt=".0e"))
 
     if not ctx.quick:
-        # The conservative MLS slab loses its z-symmetry at h = 1.6 dx (above): under the
-        # uniaxial compression h shrinks as ρ^(-1/2) below the unchanged spacing along z, and
-        # the antisymmetrised (transposed) half of the pair force is then unstable across the
-        # rows (the conservative SPH form more so; the paper's MLS form, exactly consistent,
-        # not at all). The same run with h = 2.4 dx isolates that cause.
+        # Without the smoothing length's sampling floor (solver.h_sampling_floor = 0) the
+        # conservative MLS slab loses its z-symmetry at h = 1.6 dx: under the uniaxial
+        # compression h shrinks as ρ^(-1/2) below the unchanged spacing along z, and the
+        # antisymmetrised (transposed) half of the pair force is then unstable across the
+        # rows. Reported, with the run at h = 2.4 dx (also without the floor) that isolates the
+        # cause: a kernel wide enough across the rows keeps the flow z-independent.
         f = "mls_conservative"
-        run = ctx.run("noh_cylinder_rz_mls_conservative_h2.4", "noh_cylinder_rz.toml",
-                      [f"particles.dx={dx!r}", f"solver.formulation={f}", "particles.h_factor=2.4"])
-        label = f"2D axisymmetric slab {f} dx = {dx:g}, h = 2.4 dx"
-        if not run.ok:
-            checks.append(run_failed(NAME, run, label))
-        else:
+        for hf, bound in ((1.6, None), (2.4, 1e-8)):
+            run = ctx.run(f"noh_cylinder_rz_mls_conservative_nofloor_h{hf:g}", "noh_cylinder_rz.toml",
+                          [f"particles.dx={dx!r}", f"solver.formulation={f}", f"particles.h_factor={hf!r}",
+                           "solver.h_sampling_floor=0"])
+            label = f"2D axisymmetric slab {f} dx = {dx:g}, h = {hf:g} dx, no sampling floor"
+            if not run.ok:
+                checks.append(run_failed(NAME, run, label))
+                continue
             m = ctx.plot("noh/plot_noh.py", [run.dir, "--alpha", "1", "-o", run.dir / "noh.png"],
                          run.dir / "noh.json", lines)
-            if m is not None:
+            if m is None:
+                continue
+            if bound is None:
+                checks.append(Check(NAME, label, "max |v_z| / max |v_r|", m["max_abs_vz_over_max_abs_vr"],
+                                    reason="reported: what the sampling floor prevents (the run with it, above, "
+                                    "holds the test's 1e-8)", reference="no flow along z", fmt=".2e"))
+            else:
                 checks.append(Check(NAME, label, "max |v_z| / max |v_r|", m["max_abs_vz_over_max_abs_vr"], "", "<",
-                                    1e-8, "no z-dependence (test_noh.cpp's bound); with a kernel wide enough across "
+                                    bound, "no z-dependence (test_noh.cpp's bound); with a kernel wide enough across "
                                     "the compressed rows the antisymmetrised pair force keeps the flow z-independent "
-                                    "to round-off, which locates the failure at h = 1.6 dx", "no flow along z",
-                                    fmt=".2e", bfmt=".0e"))
+                                    "to round-off without the floor, which locates the failure the floor prevents",
+                                    "no flow along z", fmt=".2e", bfmt=".0e"))
 
     if not ctx.quick:  # the sphere in (r, z): reported (no test sets bounds for it yet)
         run = ctx.run("noh_axisymmetric", "noh_axisymmetric.toml", ["particles.dx=0.02", "solver.formulation=mls"])
@@ -181,7 +190,8 @@ def _checks_slab(label, f, m, line, dx):
         shock_bound = 0.015
     else:
         reason = why + ("The conservative MLS form loses no energy in either geometry, so only the kernel-width "
-                        "effect is left: 3 spacings at the run's dx (measured +0.13 spacing at dx = 0.0025)")
+                        "effect is left (its h stops shrinking at ~1.3 spacings along z, solver.h_sampling_floor, "
+                        "so its kernel spans still more spacings along r): 3 spacings at the run's dx")
         shock_bound = 3 * dx
     ref = f"the 1D cylindrical {f} run at the same dx"
     shock_diff = None if None in (m["shock_radius"], line["shock_radius"]) else m["shock_radius"] - line["shock_radius"]
