@@ -67,7 +67,6 @@ class ConservativeMlsRhs {
     const std::size_t n = P.size();
     rows_.resize(n * kRow);
     ill_.resize(n);
-    kappa_.resize(n);
     volume_.resize(n);
     planeVolume_.resize(n);
     std::size_t fallbacks = 0, pairs = 0;
@@ -99,7 +98,6 @@ class ConservativeMlsRhs {
     detail::gatherMoments(P, cells, xk, invH, Kernel::kSupport * P.h[k], nb, mm);
     const double cond = mm.invert();
     ill_[k] = cond <= opt.conditionLimit ? 0 : 1;
-    kappa_[k] = D > 1 && k < P.nReal && opt.hSamplingFloor > 0.0 ? samplingQualityAt(nb, kSamplingScale * invH) : 1.0;
     const auto G = mm.gradientRows(invH);
     for (int a = 0; a < D; ++a)
       for (int b = 0; b <= D; ++b) rows_[k * kRow + a * (D + 1) + b] = G[a][b];
@@ -108,17 +106,31 @@ class ConservativeMlsRhs {
   }
 
   /// κ of the cached neighbours weighed with the kernel at the smoothing length 1/invH
-  /// (MomentMatrix::samplingQuality); 1 (no limit) when they did not fit the cache, which
-  /// happens only when h spans many spacings, so that the support is well sampled.
+  /// (MomentMatrix::samplingQuality): the cache holds every neighbour within 2 hNear ≥ 2/invH.
   static double samplingQualityAt(const detail::NeighbourCache<D>& nb, double invH) {
-    if (nb.overflow) return 1.0;
     MomentMatrix<D> mm;
     for (int c = 0; c < nb.count; ++c) {
+      const double q = std::sqrt(nb.r2[c]) * invH;
+      if (!(q < 2.0)) continue;
       Vec<D> s;
       for (int a = 0; a < D; ++a) s[a] = nb.dx[a][c] * invH;
-      const double q = std::sqrt(nb.r2[c]) * invH;
-      if (q < 2.0) mm.add(s, CubicSpline<D>::shape(q));
+      mm.add(s, CubicSpline<D>::shape(q));
     }
+    return mm.samplingQuality();
+  }
+
+  /// The same from a sweep of the cells (the general path keeps no cache).
+  static double samplingQualityAt(const Particles<D>& P, const CellList<D>& cells, std::size_t i, double invH) {
+    const Vec<D> xi = P.position(i);
+    const double radius = CubicSpline<D>::kSupport / invH;
+    MomentMatrix<D> mm;
+    cells.forEachCandidate(xi, radius, [&](std::uint32_t j) {
+      Vec<D> s;
+      for (int a = 0; a < D; ++a) s[a] = P.x[a][j] - xi[a];
+      const double q = std::sqrt(norm2(s)) * invH;
+      if (!(q < 2.0)) return;
+      mm.add(invH * s, CubicSpline<D>::shape(q));
+    });
     return mm.samplingQuality();
   }
 
@@ -247,13 +259,16 @@ class ConservativeMlsRhs {
       sPairs += inside;
     }
     const double force[3] = {f0, f1, f2}, sumA[3] = {a0, a1, a2};
-    return finish(P, opt, i, force, sumA, sWork, sDiv, sDvr, sBnd, sMu, static_cast<std::size_t>(sPairs));
+    return finish(P, opt, i, force, sumA, sWork, sDiv, sDvr, sBnd, sMu, static_cast<std::size_t>(sPairs),
+                  [&] { return samplingQualityAt(nb, kSamplingScale * invHi); });
   }
 
   /// ρ̇, v̇, ė, ḣ of i from its sums (the hoop terms added here).
-  template <class V>
+  /// `kappa()` gives i's sampling quality, asked for only where h is compressing.
+  template <class V, class Kappa>
   std::size_t finish(Particles<D>& P, const RhsOptions& opt, std::size_t i, const V& force, const V& sumA, double work,
-                     double divV, double dvrdr, double boundary, double maxMu, std::size_t pairs) const {
+                     double divV, double dvrdr, double boundary, double maxMu, std::size_t pairs,
+                     const Kappa& kappa) const {
     const double hi = P.h[i], pi = P.p[i], rhoi = P.rho[i], vr = P.v[0][i];
     double hoop = 0.0, hoopForce = 0.0;
     if (opt.alpha > 0) {
@@ -266,7 +281,7 @@ class ConservativeMlsRhs {
     for (int k = 0; k < D; ++k) P.a[k][i] = force[k] / mi;
     P.a[0][i] += hoopForce / mi;
     P.de[i] = (work - vr * hoopForce) / mi;
-    P.dh[i] = smoothingRate(opt, i, hi / D * divV);
+    P.dh[i] = smoothingRate(opt, hi / D * divV, kappa);
     P.maxMu[i] = maxMu;
     P.boundaryPower[i] = boundary;
     P.fallback[i] = ill_[i];
@@ -283,9 +298,10 @@ class ConservativeMlsRhs {
   /// the floor κ_f = 0.8 holds h ≳ 1.3 times the largest local spacing; an isotropic
   /// compression of a well-sampled set (κ ≈ 1) is not affected. Not in 1D, where the
   /// compression has no across and h ∝ 1/ρ follows the spacing exactly.
-  double smoothingRate(const RhsOptions& opt, std::size_t i, double rate) const {
+  template <class Kappa>
+  static double smoothingRate(const RhsOptions& opt, double rate, const Kappa& kappa) {
     if (D == 1 || !(rate < 0.0) || opt.hSamplingFloor <= 0.0) return rate;
-    return rate * std::clamp((kappa_[i] - opt.hSamplingFloor) / kSamplingBand, 0.0, 1.0);
+    return rate * std::clamp((kappa() - opt.hSamplingFloor) / kSamplingBand, 0.0, 1.0);
   }
 
   /// Pass 2, the general path: every candidate swept again, shape gradients one by one.
@@ -330,12 +346,12 @@ class ConservativeMlsRhs {
       dvrdr += dv[0] * gi[0];
       if (j >= nReal) boundary += 0.5 * f * (2.0 * dot(vi, A) + dvA);
     });
-    return finish(P, opt, i, force, sumA, work, divV, dvrdr, boundary, maxMu, pairs);
+    return finish(P, opt, i, force, sumA, work, divV, dvrdr, boundary, maxMu, pairs,
+                  [&] { return samplingQualityAt(P, cells, i, kSamplingScale / hi); });
   }
 
   std::vector<double> rows_;           ///< G_k, D × (D + 1) per particle
   std::vector<std::uint8_t> ill_;      ///< 1: particle k uses the kernel gradient
-  std::vector<double> kappa_;          ///< MLS sampling quality of particle k (MomentMatrix::samplingQuality)
   std::vector<double> volume_;         ///< V_k = m_k/ρ_k
   std::vector<double> planeVolume_;    ///< the fallback's in-plane volume
   std::vector<double> hNear_;          ///< the largest h within 2 h_max of each particle
