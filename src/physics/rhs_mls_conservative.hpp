@@ -119,18 +119,11 @@ class ConservativeMlsRhs {
     return mm.samplingQuality();
   }
 
-  /// The same from a sweep of the cells (the general path keeps no cache).
+  /// The same from a fresh gather (the general path keeps no cache).
   static double samplingQualityAt(const Particles<D>& P, const CellList<D>& cells, std::size_t i, double invH) {
-    const Vec<D> xi = P.position(i);
-    const double radius = CubicSpline<D>::kSupport / invH;
     MomentMatrix<D> mm;
-    cells.forEachCandidate(xi, radius, [&](std::uint32_t j) {
-      Vec<D> s;
-      for (int a = 0; a < D; ++a) s[a] = P.x[a][j] - xi[a];
-      const double q = std::sqrt(norm2(s)) * invH;
-      if (!(q < 2.0)) return;
-      mm.add(invH * s, CubicSpline<D>::shape(q));
-    });
+    detail::NeighbourCache<D> nb;
+    detail::gatherMoments(P, cells, P.position(i), invH, CubicSpline<D>::kSupport / invH, nb, mm);
     return mm.samplingQuality();
   }
 

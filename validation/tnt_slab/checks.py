@@ -30,9 +30,6 @@ SPEED_WHY = {
                         "still rises over the fit window (0.75 → 0.86 P_CJ from 4 to 12 µs), which carries the "
                         "P_CJ/2 point forward",
 }
-# The paper's form misses these bounds by construction (see docs/theory.md): solver.formulation =
-# "mls_conservative", the cases' default, meets them.
-MLS_KNOWN = PAPER_MLS_KNOWN
 ENERGY_WHY = {
     "conservative": "the chemical energy e0 is in e from the start, so Σ m (e + v²/2) is conserved up to the time "
                     "integration across the burn front: bound 1e-3 (test_tnt_slab.cpp)",
@@ -93,7 +90,7 @@ def _run_checks(f, n, m):
         out.append(Check(NAME, label, "front speed (4–12 µs) vs D_CJ", 100 * m["front_speed_relative_to_cj"], "%",
                          "|·| ≤", 1.0, SPEED_WHY[f], REFERENCE, fmt="+.2f", bfmt="g",
                          note=f"{m['front_speed']:.0f} vs {m['cj_computed']['D']:.0f} m/s",
-                         known=MLS_KNOWN if f == "mls" else ""))
+                         known=PAPER_MLS_KNOWN if f == "mls" else ""))
     else:
         out.append(Check(NAME, label, "front speed (4–12 µs) vs D_CJ", 100 * m["front_speed_relative_to_cj"], "%",
                          reason="reported: at N = 100 the front is 10 particles wide (the test checks N ≥ 200)",
@@ -185,7 +182,7 @@ def _burn_and_energy_checks(f, label, m, energy_bound):
               "the C-J volume burn completes within the front's few h (test_tnt_slab.cpp)", "the burn model"),
         Check(NAME, label, "energy balance (E − E0 − W)/E0", m["energy_balance_error"], "", "|·| ≤",
               energy_bound, ENERGY_WHY[f], "conservation of energy, the chemical energy e0 included",
-              fmt=".3e", bfmt=".0e", known=MLS_KNOWN if f == "mls" else ""),
+              fmt=".3e", bfmt=".0e", known=PAPER_MLS_KNOWN if f == "mls" else ""),
     ]
 
 
@@ -201,28 +198,26 @@ def _series_checks(f, done):
                              "the peak rises with N toward P_CJ (the paper's Fig. 4), to within 1 % once converged "
                              "(test_tnt_slab.cpp)", REFERENCE, fmt=".4f", bfmt="g"))
     elif f == "mls_conservative":
-        pcj = next(iter(by_n.values()))["cj_computed"]["p"]
         for (n0, _, m0), (n1, _, m1) in zip(done, done[1:]):
             label = f"mls_conservative N = {n0} → {n1}"
-            out += [
-                Check(NAME, label, "peak pressure at 12 µs, finer over coarser",
-                      m1["peak_pressure_12us"] / m0["peak_pressure_12us"], "", ">", 1.0,
-                      "the peak rises with N toward P_CJ (the paper's Fig. 4; test_tnt_slab.cpp)", REFERENCE,
-                      fmt=".4f", bfmt="g"),
-                Check(NAME, label, "|front speed − D_CJ|, finer over coarser",
-                      abs(m1["front_speed_relative_to_cj"]) / max(abs(m0["front_speed_relative_to_cj"]), 1e-12), "",
-                      "<", 1.0, "a conservative scheme converges to the right jump conditions, so the front's "
-                      "speed error falls with N (test_tnt_slab.cpp, N = 200 → 500 → 1000)", REFERENCE, fmt=".3f",
-                      bfmt="g") if n0 >= 200 else
-                Check(NAME, label, "|front speed − D_CJ|, finer over coarser",
-                      abs(m1["front_speed_relative_to_cj"]) / max(abs(m0["front_speed_relative_to_cj"]), 1e-12), "",
-                      reason="reported: at N = 100 the front is 10 particles wide and its speed is not yet "
-                             "resolved, as for the single runs (the test checks N ≥ 200)", reference=REFERENCE,
-                      fmt=".3f"),
-            ]
+            out.append(Check(NAME, label, "peak pressure at 12 µs, finer over coarser",
+                             m1["peak_pressure_12us"] / m0["peak_pressure_12us"], "", ">", 1.0,
+                             "the peak rises with N toward P_CJ (the paper's Fig. 4; test_tnt_slab.cpp)", REFERENCE,
+                             fmt=".4f", bfmt="g"))
+            ratio = abs(m1["front_speed_relative_to_cj"]) / max(abs(m0["front_speed_relative_to_cj"]), 1e-12)
+            if n0 >= 200:
+                out.append(Check(NAME, label, "|front speed − D_CJ|, finer over coarser", ratio, "", "<", 1.0,
+                                 "a conservative scheme converges to the right jump conditions, so the front's speed "
+                                 "error falls with N (test_tnt_slab.cpp, N = 200 → 500 → 1000)", REFERENCE,
+                                 fmt=".3f", bfmt="g"))
+            else:
+                out.append(Check(NAME, label, "|front speed − D_CJ|, finer over coarser", ratio, "",
+                                 reason="reported: at N = 100 the front is 10 particles wide and its speed is not yet "
+                                        "resolved, as for the single runs (the test checks N ≥ 200)",
+                                 reference=REFERENCE, fmt=".3f"))
         if 200 in by_n and 1000 in by_n:
-            gap0 = 1.0 - by_n[200]["peak_pressure_12us"] / pcj
-            gap1 = 1.0 - by_n[1000]["peak_pressure_12us"] / pcj
+            gap0 = 1.0 - by_n[200]["peak_pressure_12us_over_pcj"]
+            gap1 = 1.0 - by_n[1000]["peak_pressure_12us_over_pcj"]
             out.append(Check(NAME, "mls_conservative N = 200 → 1000", "gap of the peak to P_CJ, finer over coarser",
                              gap1 / gap0, "", "≤", 0.5, "the peak converges to P_CJ (measured gap ∝ N^−0.6, so a "
                              "5× finer spacing at least halves it; test_tnt_slab.cpp)", REFERENCE, fmt=".3f",
