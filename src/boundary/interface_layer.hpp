@@ -10,6 +10,7 @@
 #include "kernel/cubic_spline.hpp"
 #include "mls/moment_matrix.hpp"
 #include "neighbors/cell_list.hpp"
+#include "physics/rhs_options.hpp"
 
 namespace undex {
 
@@ -83,14 +84,15 @@ class InterfaceLayer {
   /// Add the repulsion to the real particles' accelerations and its rate of work on each,
   /// m_i a_i·v_i [W], to P.boundaryPower (summed by the caller in a fixed order, so the
   /// total does not depend on the thread count).
-  void addForce(Particles<D>& P) {
+  /// Only the particles in `active` (all by default) are pushed.
+  void addForce(Particles<D>& P, ActiveSpan active = ActiveSpan::everyone()) {
     if (empty() || params_.strength == 0.0) return;
     markers_.build(x_, size(), params_.range);
     const double r0 = params_.range;
-    const auto n = static_cast<long>(P.nReal);
+    const auto n = static_cast<long>(active.size(P.nReal));
 #pragma omp parallel for schedule(static) if (n > 2048)
     for (long li = 0; li < n; ++li) {
-      const auto i = static_cast<std::size_t>(li);
+      const std::size_t i = active(static_cast<std::size_t>(li));
       const Vec<D> xi = P.position(i);
       Vec<D> acc{};
       markers_.forEachCandidate(xi, [&](std::uint32_t f) {

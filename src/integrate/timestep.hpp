@@ -55,8 +55,8 @@ double stableTimeStep(const Particles<D>& P, const ViscosityTable& visc, const T
 /// How the particles' own steps dt_i compare with the global one, dt = min_i dt_i: class k
 /// holds the real particles with 2^k dt ≤ dt_i < 2^(k+1) dt (the last class also every
 /// longer step). `work` is what ideal power-of-two individual time steps would cost against
-/// the global step, Σ_i 2^(−k_i) / N: a measure of what block time-stepping would save (undex
-/// advances every particle with the global step).
+/// the global step, Σ_i 2^(−k_i) / N: what ideal block time steps would save (the real ones,
+/// solver.time_stepping = "individual", also pay for the limiter and the big step's rounding).
 struct StepClasses {
   static constexpr int kClasses = 8;
   std::array<double, kClasses> fraction{};  ///< of the real particles, per class

@@ -92,8 +92,22 @@ inline const char* formulationName(Formulation f) {
   return "mls";
 }
 
+enum class TimeStepping {
+  Global,      ///< every particle advances with the smallest stable step
+  Individual,  ///< each particle on a power-of-two rung of its own (block time steps)
+};
+
+inline const char* timeSteppingName(TimeStepping t) { return t == TimeStepping::Global ? "global" : "individual"; }
+
 struct SolverSpec {
   Formulation formulation = Formulation::Mls;
+  TimeStepping timeStepping = TimeStepping::Global;
+  /// individual: a particle steps at most this many times longer than any neighbour
+  /// (Saitoh & Makino 2009); a power of two, 0 turns the limiter off.
+  int limiterRatio = 2;
+  /// individual: the deepest rung at a synchronisation, so the big step is at most
+  /// 2^maxRung times the smallest particle step.
+  int maxRung = 6;
   /// Above this 1-norm condition estimate of M_i the particle falls back to the kernel gradient.
   double mlsConditionLimit = 1e8;
   /// mls_conservative only: where the neighbours sample the support worse than this in

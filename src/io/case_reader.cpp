@@ -176,7 +176,8 @@ SolverSpec readSolver(const TableReader& root) {
     spec.hSamplingFloor = defaultHSamplingFloor(spec.formulation);
     return spec;
   }
-  s->allowOnly({"formulation", "mls_condition_limit", "h_sampling_floor"});
+  s->allowOnly({"formulation", "mls_condition_limit", "h_sampling_floor", "time_stepping", "limiter_ratio",
+                "max_rung"});
   const std::string formulation = s->choice("formulation", {"mls", "conservative", "mls_conservative"}, "mls");
   for (const auto f : {Formulation::Mls, Formulation::Conservative, Formulation::MlsConservative})
     if (formulation == formulationName(f)) spec.formulation = f;
@@ -189,6 +190,12 @@ SolverSpec readSolver(const TableReader& root) {
             fmt::format("applies only to formulation = \"mls_conservative\" (this case uses \"{}\"); set 0 or "
                         "leave it out",
                         formulationName(spec.formulation)));
+  const std::string stepping = s->choice("time_stepping", {"global", "individual"}, "global");
+  spec.timeStepping = stepping == "individual" ? TimeStepping::Individual : TimeStepping::Global;
+  spec.limiterRatio = static_cast<int>(s->integer("limiter_ratio", spec.limiterRatio, Range::between(0.0, true, 64.0, true)));
+  if (spec.limiterRatio == 1 || (spec.limiterRatio & (spec.limiterRatio - 1)) != 0)
+    s->fail("limiter_ratio", fmt::format("must be 0 (no limiter) or a power of two from 2 to 64, got {}", spec.limiterRatio));
+  spec.maxRung = static_cast<int>(s->integer("max_rung", spec.maxRung, Range::between(0.0, true, 20.0, true)));
   return spec;
 }
 

@@ -129,6 +129,9 @@ std::string resolvedCaseToml(const CaseSpec& c) {
   solver.insert("formulation", formulationName(c.solver.formulation));
   solver.insert("mls_condition_limit", c.solver.mlsConditionLimit);
   solver.insert("h_sampling_floor", c.solver.hSamplingFloor);
+  solver.insert("time_stepping", timeSteppingName(c.solver.timeStepping));
+  solver.insert("limiter_ratio", c.solver.limiterRatio);
+  solver.insert("max_rung", c.solver.maxRung);
   root.insert("solver", std::move(solver));
 
   toml::table materials;

@@ -117,6 +117,9 @@ void writeCheckpoint(const std::filesystem::path& file, const Checkpoint<D>& c) 
     f.setAttribute(".", "pairs", std::uint64_t{s.counters.pairs});
     f.setAttribute(".", "fallbacks", std::uint64_t{s.counters.fallbacks});
     f.setAttribute(".", "wall_crossings", std::uint64_t{s.counters.wallCrossings});
+    f.setAttribute(".", "sync_steps", std::int64_t{s.counters.syncSteps});
+    f.setAttribute(".", "particle_steps", std::uint64_t{s.counters.particleSteps});
+    f.setAttribute(".", "wake_ups", std::uint64_t{s.counters.wakeUps});
     f.setAttribute(".", "cut_count", std::uint64_t{s.cutCount});
     f.writeString("case_toml", c.caseToml);
     f.writeString("case_source", c.caseSource);
@@ -182,6 +185,9 @@ Checkpoint<D> readCheckpoint(const std::filesystem::path& file) {
     s.counters.pairs = f.attribute<std::uint64_t>(".", "pairs");
     s.counters.fallbacks = f.attribute<std::uint64_t>(".", "fallbacks");
     s.counters.wallCrossings = f.attribute<std::uint64_t>(".", "wall_crossings");
+    s.counters.syncSteps = static_cast<long>(f.attribute<std::int64_t>(".", "sync_steps"));
+    s.counters.particleSteps = f.attribute<std::uint64_t>(".", "particle_steps");
+    s.counters.wakeUps = f.attribute<std::uint64_t>(".", "wake_ups");
     s.cutCount = f.attribute<std::uint64_t>(".", "cut_count");
 
     auto& P = s.particles;

@@ -13,7 +13,7 @@
 namespace undex {
 
 /// The layout of the file (docs/outputs.md § checkpoint.h5); bumped when it changes.
-inline constexpr std::int64_t kCheckpointFormat = 1;
+inline constexpr std::int64_t kCheckpointFormat = 2;
 
 /// Where the outputs of a run stand: what run.cpp keeps besides the Simulation, so that a
 /// restarted run writes what the uninterrupted one would have.

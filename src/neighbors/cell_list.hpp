@@ -110,20 +110,42 @@ class CellList {
 #pragma omp parallel for schedule(static) if (lc > kParallelThreshold)
     for (long c = 0; c < lc; ++c) {
       if (cellStart_[static_cast<std::size_t>(c) + 1] == cellStart_[static_cast<std::size_t>(c)]) continue;  // empty
-      Vec<D> centre;
-      long rem = c;
-      for (int k = 0; k < D; ++k) {
-        centre[k] = lo_[k] + (static_cast<double>(rem % dims_[k]) + 0.5) * cell_;
-        rem /= dims_[k];
-      }
       double m = 0.0;
-      forEachCellRun(centre, reach, [&](long c0, long c1) {
+      forEachCellRun(cellCentre(c), reach, [&](long c0, long c1) {
         for (long d = c0; d <= c1; ++d) m = std::max(m, cellMax[static_cast<std::size_t>(d)]);
       });
       nearMax[static_cast<std::size_t>(c)] = m;
     }
     out.resize(n_);
     for (std::size_t i = 0; i < n_; ++i) out[i] = nearMax[cellOf_[i]];
+  }
+
+  /// The binned particles of every cell that meets the ball of radius `radius` + a cell
+  /// diagonal about the centre of a cell holding one of `seeds`: a superset of the
+  /// particles within `radius` of a seed, in cell order (e.g. every particle whose MLS
+  /// rows an active particle reads). `seedCells` and `nearCells` are scratch; nothing is
+  /// allocated once the vectors have grown.
+  void particlesNear(std::span<const Index> seeds, double radius, std::vector<Index>& out,
+                     std::vector<std::uint8_t>& seedCells, std::vector<std::uint8_t>& nearCells) const {
+    const std::size_t nCells = cellStart_.size() - 1;
+    seedCells.assign(nCells, 0);
+    for (const Index i : seeds) seedCells[cellOf_[i]] = 1;
+    nearCells.assign(nCells, 0);
+    // Half a diagonal from each centre to the farthest point of its cell.
+    const double reach = radius + std::sqrt(static_cast<double>(D)) * cell_;
+    const auto lc = static_cast<long>(nCells);
+#pragma omp parallel for schedule(static) if (lc > kParallelThreshold)
+    for (long c = 0; c < lc; ++c) {
+      if (cellStart_[static_cast<std::size_t>(c) + 1] == cellStart_[static_cast<std::size_t>(c)]) continue;  // empty
+      bool near = false;
+      forEachCellRun(cellCentre(c), reach, [&](long c0, long c1) {
+        for (long d = c0; !near && d <= c1; ++d) near = seedCells[static_cast<std::size_t>(d)] != 0;
+      });
+      nearCells[static_cast<std::size_t>(c)] = near ? 1 : 0;
+    }
+    out.clear();
+    for (std::size_t c = 0; c < nCells; ++c)
+      if (nearCells[c] != 0) out.insert(out.end(), order_.begin() + cellStart_[c], order_.begin() + cellStart_[c + 1]);
   }
 
   /// Calls f(j) for every binned particle j in the cells that meet the ball of radius
@@ -209,6 +231,16 @@ class CellList {
         }
       }
     }
+  }
+
+  /// The centre of the cell with linear index c.
+  Vec<D> cellCentre(long c) const {
+    Vec<D> centre;
+    for (int k = 0; k < D; ++k) {
+      centre[k] = lo_[k] + (static_cast<double>(c % dims_[k]) + 0.5) * cell_;
+      c /= dims_[k];
+    }
+    return centre;
   }
 
   std::array<long, D> cellCoords(const Vec<D>& p) const {

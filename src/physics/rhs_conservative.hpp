@@ -111,21 +111,23 @@ inline std::size_t conservativeParticleRhs(Particles<D>& P, const CellList<D>& c
 }
 
 template <int D, int Alpha>
-RhsStats computeRhsConservative(Particles<D>& P, const CellList<D>& cells, const RhsOptions& opt) {
+RhsStats computeRhsConservative(Particles<D>& P, const CellList<D>& cells, const RhsOptions& opt, ActiveSpan active) {
   std::size_t pairs = 0;
-  const auto n = static_cast<long>(P.nReal);
+  const auto n = static_cast<long>(active.size(P.nReal));
 #pragma omp parallel for schedule(static) reduction(+ : pairs) if (n > kParallelThreshold)
-  for (long i = 0; i < n; ++i) pairs += conservativeParticleRhs<D, Alpha>(P, cells, opt, static_cast<std::size_t>(i));
+  for (long a = 0; a < n; ++a) pairs += conservativeParticleRhs<D, Alpha>(P, cells, opt, active(static_cast<std::size_t>(a)));
   return RhsStats{pairs, 0};
 }
 
-/// Dispatch on the radial index once per call (resolved at set-up in the caller's hands).
+/// Dispatch on the radial index once per call (resolved at set-up in the caller's hands);
+/// updates the real particles in `active` (all by default).
 template <int D>
-RhsStats computeRhsConservative(Particles<D>& P, const CellList<D>& cells, const RhsOptions& opt) {
+RhsStats computeRhsConservative(Particles<D>& P, const CellList<D>& cells, const RhsOptions& opt,
+                                ActiveSpan active = ActiveSpan::everyone()) {
   switch (opt.alpha) {
-    case 0: return computeRhsConservative<D, 0>(P, cells, opt);
-    case 1: return computeRhsConservative<D, 1>(P, cells, opt);
-    default: return computeRhsConservative<D, 2>(P, cells, opt);
+    case 0: return computeRhsConservative<D, 0>(P, cells, opt, active);
+    case 1: return computeRhsConservative<D, 1>(P, cells, opt, active);
+    default: return computeRhsConservative<D, 2>(P, cells, opt, active);
   }
 }
 

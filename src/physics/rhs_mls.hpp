@@ -154,21 +154,23 @@ inline std::size_t mlsParticleRhs(Particles<D>& P, const CellList<D>& cells, con
   return pairs;
 }
 
-/// Driver: the MLS right-hand side of every real particle. Each particle owns its sums,
-/// so the threads never write to a shared slot.
+/// Driver: the MLS right-hand side of the real particles in `active` (all by default).
+/// Each particle owns its sums, so the threads never write to a shared slot.
 template <int D>
-RhsStats computeRhsMls(Particles<D>& P, const CellList<D>& cells, const RhsOptions& opt) {
+RhsStats computeRhsMls(Particles<D>& P, const CellList<D>& cells, const RhsOptions& opt,
+                       ActiveSpan active = ActiveSpan::everyone()) {
   RhsStats st;
   std::size_t pairs = 0, fallbacks = 0;
-  const auto n = static_cast<long>(P.nReal);
+  const auto n = static_cast<long>(active.size(P.nReal));
   const ViscosityPairs visc(opt.viscosity);
   // Dynamic chunks: a particle's cost grows with its h (the expanding products have many
   // more candidates than the water). Each particle still owns its sums, so the result
   // does not depend on the schedule or the thread count.
 #pragma omp parallel for schedule(dynamic, 256) reduction(+ : pairs, fallbacks) if (n > kParallelThreshold)
-  for (long i = 0; i < n; ++i) {
-    pairs += mlsParticleRhs(P, cells, opt, visc, static_cast<std::size_t>(i));
-    fallbacks += P.fallback[static_cast<std::size_t>(i)];
+  for (long a = 0; a < n; ++a) {
+    const std::size_t i = active(static_cast<std::size_t>(a));
+    pairs += mlsParticleRhs(P, cells, opt, visc, i);
+    fallbacks += P.fallback[i];
   }
   st.pairs = pairs;
   st.fallbacks = fallbacks;

@@ -60,28 +60,52 @@ class ConservativeMlsRhs {
   /// and a compressing h shrinks at the full rate from floor + kSamplingBand up.
   static constexpr double kSamplingScale = 1.6, kSamplingBand = 0.1;
 
+  /// The largest h within 2 h_max of each binned particle, as the last compute() found it.
+  const std::vector<double>& nearbyH() const { return hNear_; }
+
   /// Take the general (one pair at a time) path for every particle: for the tests.
   void useGeneralPathOnly(bool on) { generalOnly_ = on; }
 
-  RhsStats compute(Particles<D>& P, const CellList<D>& cells, const RhsOptions& opt) {
+  /// The right-hand side of the real particles in `active` (all by default). Pass 1 then
+  /// covers only the particles (mirrors too) within 2 h_near of an active one: those whose
+  /// rows the active particles' pairs read.
+  RhsStats compute(Particles<D>& P, const CellList<D>& cells, const RhsOptions& opt,
+                   ActiveSpan active = ActiveSpan::everyone()) {
     const std::size_t n = P.size();
     rows_.resize(n * kRow);
     ill_.resize(n);
     volume_.resize(n);
     planeVolume_.resize(n);
     std::size_t fallbacks = 0, pairs = 0;
-    const auto ln = static_cast<long>(n), nReal = static_cast<long>(P.nReal);
-#pragma omp parallel for schedule(dynamic, 256) if (ln > kParallelThreshold)
-    for (long k = 0; k < ln; ++k) gradientRowsOf(P, cells, opt, static_cast<std::size_t>(k));
-    anyIll_ = std::find(ill_.begin(), ill_.end(), std::uint8_t{1}) != ill_.end();
     // The largest h each particle can meet within 2 h_max: its pairs reach no further than
     // 2 max(h_i, that), which keeps the water's sweeps small beside the expanded products.
     cells.maxNearby(P.h, cells.defaultRadius(), hNear_, cellMax_, nearMax_);
+    if (active.all) {
+      const auto ln = static_cast<long>(n);
+#pragma omp parallel for schedule(dynamic, 256) if (ln > kParallelThreshold)
+      for (long k = 0; k < ln; ++k) gradientRowsOf(P, cells, opt, static_cast<std::size_t>(k));
+      anyIll_ = std::find(ill_.begin(), ill_.end(), std::uint8_t{1}) != ill_.end();
+    } else {
+      double reach = 0.0;
+      for (const std::uint32_t i : active.list) reach = std::max(reach, CubicSpline<D>::kSupport * hNear_[i]);
+      cells.particlesNear(active.list, reach, rowsOf_, seedCells_, nearCells_);
+      const auto ln = static_cast<long>(rowsOf_.size());
+      std::uint8_t any = 0;
+#pragma omp parallel for schedule(dynamic, 256) reduction(max : any) if (ln > kParallelThreshold)
+      for (long s = 0; s < ln; ++s) {
+        const std::size_t k = rowsOf_[static_cast<std::size_t>(s)];
+        gradientRowsOf(P, cells, opt, k);
+        any = std::max(any, ill_[k]);
+      }
+      anyIll_ = any != 0;
+    }
     const ViscosityPairs visc(opt.viscosity);
-#pragma omp parallel for schedule(dynamic, 256) reduction(+ : pairs, fallbacks) if (nReal > kParallelThreshold)
-    for (long i = 0; i < nReal; ++i) {
-      pairs += pairSums(P, cells, opt, visc, static_cast<std::size_t>(i));
-      fallbacks += P.fallback[static_cast<std::size_t>(i)];
+    const auto nActive = static_cast<long>(active.size(P.nReal));
+#pragma omp parallel for schedule(dynamic, 256) reduction(+ : pairs, fallbacks) if (nActive > kParallelThreshold)
+    for (long a = 0; a < nActive; ++a) {
+      const std::size_t i = active(static_cast<std::size_t>(a));
+      pairs += pairSums(P, cells, opt, visc, i);
+      fallbacks += P.fallback[i];
     }
     return RhsStats{pairs, fallbacks};
   }
@@ -346,6 +370,8 @@ class ConservativeMlsRhs {
   std::vector<double> planeVolume_;    ///< the fallback's in-plane volume
   std::vector<double> hNear_;          ///< the largest h within 2 h_max of each particle
   std::vector<double> cellMax_, nearMax_;  ///< scratch of CellList::maxNearby
+  std::vector<std::uint32_t> rowsOf_;      ///< pass 1's particles when only some are active
+  std::vector<std::uint8_t> seedCells_, nearCells_;  ///< scratch of CellList::particlesNear
   bool anyIll_ = false;  ///< some particle is on the fallback (else no neighbour needs checking)
   bool generalOnly_ = false;
 };

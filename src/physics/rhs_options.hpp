@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <span>
 
 #include "physics/viscosity.hpp"
 
@@ -16,6 +18,19 @@ struct RhsOptions {
   /// (SolverSpec::hSamplingFloor; 0: off).
   double hSamplingFloor = 0.0;
   ViscosityTable viscosity;
+};
+
+/// The real particles a right-hand-side pass updates: all of them (global time steps), or
+/// the listed ones (the active rungs of individual time steps). Every other particle is
+/// read as a neighbour, never written.
+struct ActiveSpan {
+  std::span<const std::uint32_t> list;  ///< the active particles, in memory order, when !all
+  bool all = true;
+  static ActiveSpan everyone() { return {}; }
+  static ActiveSpan of(std::span<const std::uint32_t> l) { return {l, false}; }
+  std::size_t size(std::size_t nReal) const { return all ? nReal : list.size(); }
+  /// The a-th particle of the span.
+  std::size_t operator()(std::size_t a) const { return all ? a : list[a]; }
 };
 
 struct RhsStats {

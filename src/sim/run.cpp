@@ -342,8 +342,16 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
   j["wall_seconds"] = wall;
   j["neighbour_pairs"] = cnt.pairs;
   j["pairs_per_second"] = wall > 0 ? static_cast<double>(cnt.pairs) / wall : 0.0;
-  j["particle_steps_per_second"] =
-      wall > 0 ? static_cast<double>(cnt.steps) * static_cast<double>(sim.particles().nReal) / wall : 0.0;
+  j["particle_steps_per_second"] = wall > 0 ? static_cast<double>(cnt.particleSteps) / wall : 0.0;
+  j["time_stepping"]["mode"] = timeSteppingName(c.solver.timeStepping);
+  j["time_stepping"]["sync_steps"] = cnt.syncSteps;
+  j["time_stepping"]["particle_steps"] = cnt.particleSteps;
+  // Against every particle stepping at every time level, as with global steps.
+  j["time_stepping"]["work_fraction"] =
+      cnt.steps > 0 ? static_cast<double>(cnt.particleSteps) /
+                          (static_cast<double>(cnt.steps) * static_cast<double>(sim.particles().nReal))
+                    : 1.0;
+  j["time_stepping"]["wake_ups"] = cnt.wakeUps;
   j["mls_fallbacks"] = cnt.fallbacks;
   {
     // What individual (block) time steps would save (src/integrate/timestep.hpp, StepClasses).

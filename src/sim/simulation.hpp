@@ -11,6 +11,7 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <omp.h>
 
 #include "boundary/interface_layer.hpp"
 #include "boundary/mirror_walls.hpp"
@@ -20,6 +21,7 @@
 #include "core/particles.hpp"
 #include "diagnostics/conservation.hpp"
 #include "eos/eos.hpp"
+#include "integrate/block_steps.hpp"
 #include "integrate/leapfrog.hpp"
 #include "integrate/timestep.hpp"
 #include "io/case.hpp"
@@ -35,10 +37,13 @@ namespace undex {
 
 /// Cumulative counters of a run, for the summary.
 struct RunCounters {
-  long steps = 0;
+  long steps = 0;                 ///< time levels at which some particle was evaluated
+  long syncSteps = 0;             ///< big steps (synchronisations); = steps with global steps
+  std::size_t particleSteps = 0;  ///< particle updates, Σ over the steps of the particles evaluated
   std::size_t pairs = 0;          ///< neighbour pairs evaluated, all steps
   std::size_t fallbacks = 0;      ///< particle-steps that used the kernel-gradient fallback
   std::size_t wallCrossings = 0;  ///< real particles put back across a wall
+  std::size_t wakeUps = 0;        ///< steps cut short by the time-step limiter
 };
 
 /// One time step, as data (DESIGN §3): real particles → mirror particles → neighbour
@@ -198,17 +203,19 @@ class Simulation {
     cells_.build(P_.x, P_.size(), s.cellSize, s.cellRadius);
   }
 
-  /// Advance one step toward tTarget (never past it); returns the step taken.
+  /// Advance one step toward tTarget (never past it); returns the step taken: with
+  /// individual time steps, a big step from one synchronisation to the next.
   /// Throws InstabilityError when the state goes bad or the step collapses.
   double step(double tTarget) {
+    return case_.solver.timeStepping == TimeStepping::Individual ? stepIndividual(tTarget) : stepGlobal(tTarget);
+  }
+
+ private:
+  /// One leap-frog step of every particle with the smallest stable step.
+  double stepGlobal(double tTarget) {
     double dt = stableTimeStep(P_, opt_.viscosity, limits_, burnSpeed_);
     if (case_.time.dtMax > 0.0) dt = std::min(dt, case_.time.dtMax);
-    if (!(dt > 0.0) || !(dt >= case_.time.dtCollapse * dtFirst_)) {
-      throw InstabilityError(fmt::format(
-          "time step collapsed to {:.3e} s at t = {:.6e} s, step {} (first step {:.3e} s, limit "
-          "time.dt_collapse = {:g}); {}",
-          dt, t_, counters_.steps, dtFirst_, case_.time.dtCollapse, describeStepLimiter()));
-    }
+    checkCollapse(dt);
     bool reaches = false;
     if (t_ + dt >= tTarget) {
       dt = tTarget - t_;
@@ -217,14 +224,7 @@ class Simulation {
     if ((counters_.steps + 1) % kSortInterval == 0) sortByCell();
     integrator_.kickDrift(P_, dt);
     const double tNew = reaches ? tTarget : t_ + dt;
-    walls_.setTime(tNew);
-    if (piston_) {
-      piston_->setTime(tNew);
-      counters_.wallCrossings += piston_->reflectCrossings(P_);
-    }
-    counters_.wallCrossings += walls_.reflectCrossings(P_);
-    updateBurn(tNew);
-    updateEos();
+    advanceTo(tNew);
     const double powerBefore = boundaryPower_;
     evaluate();
     boundaryWork_ += 0.5 * dt * (powerBefore + boundaryPower_);
@@ -234,12 +234,201 @@ class Simulation {
     t_ = tNew;
     updateEnvelope();
     ++counters_.steps;
+    ++counters_.syncSteps;
+    counters_.particleSteps += P_.nReal;
     dtLast_ = dt;
     checkState("after the step");
     return dt;
   }
 
- private:
+  /// One big step of individual time steps (BlockSteps), from this synchronisation to the
+  /// next: Δ = 2^R dt_min with R ≤ solver.max_rung and Δ ≤ the largest particle step (and
+  /// time.dt_max); then each particle on the longest power-of-two fraction of Δ within
+  /// its own stable step, limited against its neighbours (limitSteps), evaluated only
+  /// when its step ends, every other particle drifted to that time.
+  double stepIndividual(double tTarget) {
+    if ((counters_.syncSteps + 1) % kSortInterval == 0) sortByCell();
+    const std::size_t n = P_.nReal;
+    ownStep_.resize(n);
+    length_.resize(n);
+    double dtMin = std::numeric_limits<double>::infinity(), dtLongest = 0.0;
+    const auto ln = static_cast<long>(n);
+#pragma omp parallel for schedule(static) reduction(min : dtMin) reduction(max : dtLongest) if (ln > kParallelThreshold)
+    for (long li = 0; li < ln; ++li) {
+      const auto i = static_cast<std::size_t>(li);
+      ownStep_[i] = particleTimeStep(P_, opt_.viscosity, limits_, burnSpeed_, i);
+      dtMin = std::min(dtMin, ownStep_[i]);
+      dtLongest = std::max(dtLongest, ownStep_[i]);
+    }
+    if (case_.time.dtMax > 0.0) dtMin = std::min(dtMin, case_.time.dtMax);
+    checkCollapse(dtMin);
+    int rungs = 0;
+    while (rungs < case_.solver.maxRung && std::ldexp(dtMin, rungs + 1) <= dtLongest) ++rungs;
+    double dtBig = std::ldexp(dtMin, rungs);
+    if (case_.time.dtMax > 0.0) dtBig = std::min(dtBig, case_.time.dtMax);
+    bool reaches = false;
+    if (t_ + dtBig >= tTarget) {
+      dtBig = tTarget - t_;
+      reaches = true;
+    }
+    const double t0 = t_;
+    blocks_.startBigStep(n, dtBig);
+    for (std::size_t i = 0; i < n; ++i) length_[i] = blocks_.lengthFor(ownStep_[i], 0);
+    limitSteps(ActiveSpan::everyone());
+    for (std::size_t i = 0; i < n; ++i) blocks_.open(P_, i, length_[i]);
+    active_.clear();
+    for (;;) {
+      const std::int64_t tick = blocks_.nextEnd();
+      const double dtSub = blocks_.seconds(tick - blocks_.now());
+      const bool last = tick == BlockSteps<D>::kTicks;
+      const double tNew = last ? (reaches ? tTarget : t0 + dtBig) : t0 + blocks_.seconds(tick);
+      blocks_.driftTo(P_, tick);
+      advanceTo(tNew);
+      active_.clear();
+      for (std::size_t i = 0; i < n; ++i)
+        if (blocks_.due(i)) active_.push_back(static_cast<std::uint32_t>(i));
+      const ActiveSpan active = active_.size() == n ? ActiveSpan::everyone() : ActiveSpan::of(active_);
+      evaluate(active);
+      double work = 0.0;  // each particle's boundary work over its step, trapezoidal in its own step
+      for (std::size_t a = 0; a < active_.size(); ++a) {
+        const std::size_t i = active_[a];
+        work += blocks_.seconds(blocks_.end(i) - blocks_.begin(i)) * (blocks_.powerAtBegin(i) + P_.boundaryPower[i]);
+      }
+      boundaryWork_ += 0.5 * work;
+      const auto na = static_cast<long>(active_.size());
+#pragma omp parallel for schedule(static) if (na > kParallelThreshold)
+      for (long a = 0; a < na; ++a) blocks_.close(P_, active_[static_cast<std::size_t>(a)]);
+      updateEos(active);
+      if (!layer_.empty()) layer_.advect(P_, cells_, dtSub);
+      t_ = tNew;
+      updateEnvelope();
+      ++counters_.steps;
+      counters_.particleSteps += active_.size();
+      checkState("after the step");
+      if (last) break;
+      // The closed particles' next steps, from tick on.
+      double dtLeast = std::numeric_limits<double>::infinity();
+#pragma omp parallel for schedule(static) reduction(min : dtLeast) if (na > kParallelThreshold)
+      for (long a = 0; a < na; ++a) {
+        const std::size_t i = active_[static_cast<std::size_t>(a)];
+        ownStep_[i] = particleTimeStep(P_, opt_.viscosity, limits_, burnSpeed_, i);
+        length_[i] = blocks_.lengthFor(ownStep_[i], tick);
+        dtLeast = std::min(dtLeast, length_[i] == 0 ? 0.0 : ownStep_[i]);
+      }
+      checkCollapse(dtLeast);
+      limitSteps(active);
+      for (std::size_t a = 0; a < active_.size(); ++a) blocks_.open(P_, active_[a], length_[active_[a]]);
+    }
+    ++counters_.syncSteps;
+    dtLast_ = dtBig;
+    return dtBig;
+  }
+
+  /// A particle in compression, max_j|μ_ij| > kShockMu c_i (a shock or a strong compression
+  /// wave), steps no longer than any neighbour; any other at most solver.limiter_ratio
+  /// times longer. Why: the pair terms of two particles on different rungs are integrated
+  /// with different kicks, and the difference is largest where the force changes fast.
+  /// Measured (docs/theory.md): on the hot slab this rule takes the energy error from
+  /// 2.3e-4 to 2.3e-5 and on the cylindrical Noh problem from 3.2e-4 to 5.3e-5, for 3-10 %
+  /// more particle updates; 0.01 c is the approach speed, in units of the sound speed, below
+  /// which a compression is acoustic (1 % of c moves a water particle ~1 MPa).
+  static constexpr double kShockMu = 0.01;
+  std::int64_t limiterRatioOf(std::size_t i, std::int64_t ratio) const {
+    return P_.maxMu[i] > kShockMu * P_.c[i] ? 1 : ratio;
+  }
+
+  /// Saitoh & Makino (2009, ApJ 697:L99) limiter on the step lengths just chosen for the
+  /// particles in `active` (length_, in ticks), all of them due now: an active particle
+  /// steps at most limiterRatioOf(i) times longer than any real neighbour (active or not),
+  /// and an inactive neighbour whose open step is more than its own limiterRatioOf times
+  /// the active one's is woken, its step cut to end when the active one's does
+  /// (BlockSteps::shorten; SWIFT's time-step limiter). Neighbours are the pairs of the
+  /// right-hand side, |x_ij| < 2 max(h_i, h_j): a compressed particle behind a shock has
+  /// the uncompressed one ahead in the latter's support only. Gathers only: each active particle
+  /// writes its own length, and the wake-ups are collected per thread and applied, the
+  /// earliest per particle, in memory order.
+  void limitSteps(ActiveSpan active) {
+    const std::int64_t ratio = case_.solver.limiterRatio;
+    if (ratio == 0) return;
+    const std::size_t nReal = P_.nReal;
+    const std::int64_t now = blocks_.now();
+    limited_.resize(nReal);
+    wakes_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+    for (auto& w : wakes_) w.clear();
+    // The largest h each particle can meet: its pairs reach no further than 2 max(h_i, that)
+    // (the conservative MLS pass has just found it for the same cells).
+    const bool fresh = case_.solver.formulation == Formulation::MlsConservative && !active.all;
+    if (!fresh) cells_.maxNearby(P_.h, cells_.defaultRadius(), hNear_, cellMax_, nearMax_);
+    const std::vector<double>& hNear = fresh ? conservativeMls_.nearbyH() : hNear_;
+    const auto na = static_cast<long>(active.size(nReal));
+#pragma omp parallel for schedule(dynamic, 256) if (na > kParallelThreshold)
+    for (long a = 0; a < na; ++a) {
+      const std::size_t i = active(static_cast<std::size_t>(a));
+      const Vec<D> xi = P_.position(i);
+      const double hi = P_.h[i];
+      const double sweep = CubicSpline<D>::kSupport * std::max(hi, hNear[i]);
+      const std::int64_t len = length_[i];
+      const std::int64_t ratioI = limiterRatioOf(i, ratio);
+      std::int64_t shortest = std::numeric_limits<std::int64_t>::max();
+      auto& wakes = wakes_[static_cast<std::size_t>(omp_get_thread_num())];
+      cells_.forEachCandidate(xi, sweep, [&](std::uint32_t j) {
+        if (j >= nReal || j == i) return;
+        double r2 = 0.0;
+        for (int k = 0; k < D; ++k) r2 += (P_.x[k][j] - xi[k]) * (P_.x[k][j] - xi[k]);
+        const double reach = CubicSpline<D>::kSupport * std::max(hi, P_.h[j]);
+        if (r2 >= reach * reach) return;
+        const bool due = blocks_.due(j);
+        const std::int64_t lenJ = due ? length_[j] : blocks_.end(j) - blocks_.begin(j);
+        shortest = std::min(shortest, lenJ);
+        if (!due && lenJ > limiterRatioOf(j, ratio) * len && blocks_.end(j) > now + len) wakes.push_back({j, now + len});
+      });
+      limited_[i] = shortest == std::numeric_limits<std::int64_t>::max()
+                        ? len
+                        : BlockSteps<D>::alignedLength(std::min(len, ratioI * shortest), now);
+    }
+    for (long a = 0; a < na; ++a) {
+      const std::size_t i = active(static_cast<std::size_t>(a));
+      length_[i] = limited_[i];
+    }
+    // The earliest wake-up of each particle, then each applied once: the same bits
+    // whatever the thread count.
+    wakeAt_.resize(nReal, std::numeric_limits<std::int64_t>::max());
+    for (const auto& list : wakes_)
+      for (const Wake& w : list) wakeAt_[w.j] = std::min(wakeAt_[w.j], w.end);
+    for (const auto& list : wakes_)
+      for (const Wake& w : list) {
+        if (wakeAt_[w.j] == std::numeric_limits<std::int64_t>::max()) continue;
+        if (wakeAt_[w.j] < blocks_.end(w.j)) {
+          blocks_.shorten(P_, w.j, wakeAt_[w.j]);
+          ++counters_.wakeUps;
+        }
+        wakeAt_[w.j] = std::numeric_limits<std::int64_t>::max();
+      }
+  }
+
+  /// The drifted particles at time t: the walls and pistons moved there, the particles
+  /// that crossed them put back, the burn advanced, the EOS evaluated.
+  void advanceTo(double t) {
+    walls_.setTime(t);
+    if (piston_) {
+      piston_->setTime(t);
+      counters_.wallCrossings += piston_->reflectCrossings(P_);
+    }
+    counters_.wallCrossings += walls_.reflectCrossings(P_);
+    updateBurn(t);
+    updateEos();
+  }
+
+  /// Stop when the step has collapsed (time.dt_collapse of the first step, or 0).
+  void checkCollapse(double dt) const {
+    if (!(dt > 0.0) || !(dt >= case_.time.dtCollapse * dtFirst_)) {
+      throw InstabilityError(fmt::format(
+          "time step collapsed to {:.3e} s at t = {:.6e} s, step {} (first step {:.3e} s, limit "
+          "time.dt_collapse = {:g}); {}",
+          dt, t_, counters_.steps, dtFirst_, case_.time.dtCollapse, describeStepLimiter()));
+    }
+  }
+
   static constexpr long kSortInterval = 16;  ///< steps between re-sorts by cell
   static constexpr double kCellPerH = 1.4;   ///< cell side / mean h
 
@@ -265,11 +454,11 @@ class Simulation {
 
   /// p and c of the real particles from their EOS; a burning explosive has p = F p_JWL
   /// (and the products' sound speed, an upper bound that keeps dt safe).
-  void updateEos() {
-    const auto n = static_cast<long>(P_.nReal);
+  void updateEos(ActiveSpan active = ActiveSpan::everyone()) {
+    const auto n = static_cast<long>(active.size(P_.nReal));
 #pragma omp parallel for schedule(static) if (n > kParallelThreshold)
     for (long li = 0; li < n; ++li) {
-      const auto i = static_cast<std::size_t>(li);
+      const std::size_t i = active(static_cast<std::size_t>(li));
       const Eos& eos = eos_[static_cast<std::size_t>(P_.mat[i])];
       P_.p[i] = std::max(P_.burn[i] * pressure(eos, P_.rho[i], P_.e[i]), pressureFloor_[static_cast<std::size_t>(P_.mat[i])]);
       P_.c[i] = soundSpeed(eos, P_.rho[i], P_.e[i]);
@@ -326,8 +515,9 @@ class Simulation {
     cells_.build(P_.x, n, kCellPerH * hMean, CubicSpline<D>::kSupport * hMax);
   }
 
-  /// Mirror particles, neighbour structure and right-hand side at the current state.
-  void evaluate() {
+  /// Mirror particles, neighbour structure and the right-hand side of the particles in
+  /// `active` (all by default) at the current state.
+  void evaluate(ActiveSpan active = ActiveSpan::everyone()) {
     const auto hRange = smoothingLengthRange();
     // The conservative MLS form needs the moment matrices of the mirrors within 2 h_max of
     // a wall, so their own supports (another 2 h_max) must be filled too.
@@ -339,13 +529,13 @@ class Simulation {
     binParticles(P_.size(), hRange);
     RhsStats st;
     switch (case_.solver.formulation) {
-      case Formulation::Mls: st = computeRhsMls(P_, cells_, opt_); break;
-      case Formulation::Conservative: st = computeRhsConservative(P_, cells_, opt_); break;
-      case Formulation::MlsConservative: st = conservativeMls_.compute(P_, cells_, opt_); break;
+      case Formulation::Mls: st = computeRhsMls(P_, cells_, opt_, active); break;
+      case Formulation::Conservative: st = computeRhsConservative(P_, cells_, opt_, active); break;
+      case Formulation::MlsConservative: st = conservativeMls_.compute(P_, cells_, opt_, active); break;
     }
     counters_.pairs += st.pairs;
     counters_.fallbacks += st.fallbacks;
-    if (!layer_.empty()) layer_.addForce(P_);
+    if (!layer_.empty()) layer_.addForce(P_, active);
     boundaryPower_ = 0.0;  // mirrors and interface force, in memory order
     for (std::size_t i = 0; i < P_.nReal; ++i) boundaryPower_ += P_.boundaryPower[i];
   }
@@ -632,6 +822,19 @@ class Simulation {
   std::vector<std::uint32_t> sortOrder_;
   std::vector<std::uint64_t> sortKeys_;
   LeapFrog<D> integrator_;
+  // Individual time steps (stepIndividual): the hierarchy and its scratch, all derived
+  // within a big step and dead at a synchronisation (so a checkpoint holds none of it).
+  BlockSteps<D> blocks_;
+  std::vector<double> ownStep_;                 ///< each particle's own stable step [s]
+  std::vector<std::int64_t> length_, limited_;  ///< the step lengths chosen [ticks]
+  std::vector<std::uint32_t> active_;           ///< the particles due now
+  struct Wake {
+    std::uint32_t j;
+    std::int64_t end;
+  };
+  std::vector<std::vector<Wake>> wakes_;  ///< per thread
+  std::vector<std::int64_t> wakeAt_;
+  std::vector<double> hNear_, cellMax_, nearMax_;  ///< limitSteps' reach (CellList::maxNearby)
   RunCounters counters_;
   double dtFirst_ = 0.0, dtLast_ = 0.0;
 };

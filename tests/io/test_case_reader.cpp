@@ -289,6 +289,30 @@ TEST(CaseReader, SmoothingLengthSamplingFloorFollowsTheFormulation) {
   EXPECT_EQ(range.key(), "solver.h_sampling_floor");
 }
 
+TEST(CaseReader, TimeSteppingKeys) {
+  const CaseSpec d = readCaseText(kSod, "sod.toml", {});
+  EXPECT_EQ(d.solver.timeStepping, TimeStepping::Global);
+  EXPECT_EQ(d.solver.limiterRatio, 2);
+  EXPECT_EQ(d.solver.maxRung, 6);
+  const CaseSpec c = readCaseText(
+      kSod, "sod.toml", {"solver.time_stepping=individual", "solver.limiter_ratio=8", "solver.max_rung=0"});
+  EXPECT_EQ(c.solver.timeStepping, TimeStepping::Individual);
+  EXPECT_EQ(c.solver.limiterRatio, 8);
+  EXPECT_EQ(c.solver.maxRung, 0);
+  EXPECT_EQ(readCaseText(kSod, "sod.toml", {"solver.limiter_ratio=0"}).solver.limiterRatio, 0) << "no limiter";
+  const CaseError notPow2 = errorOf(kSod, {"solver.limiter_ratio=3"});
+  EXPECT_EQ(notPow2.key(), "solver.limiter_ratio");
+  EXPECT_TRUE(contains(notPow2.what(), "power of two")) << notPow2.what();
+  EXPECT_EQ(errorOf(kSod, {"solver.limiter_ratio=1"}).key(), "solver.limiter_ratio");
+  EXPECT_EQ(errorOf(kSod, {"solver.max_rung=21"}).key(), "solver.max_rung");
+  EXPECT_EQ(errorOf(kSod, {"solver.time_stepping=block"}).key(), "solver.time_stepping");
+  // The resolved case carries the keys, and reads back to the same values.
+  const CaseSpec back = readCaseText(resolvedCaseToml(c), "case.toml", {});
+  EXPECT_EQ(back.solver.timeStepping, TimeStepping::Individual);
+  EXPECT_EQ(back.solver.limiterRatio, 8);
+  EXPECT_EQ(back.solver.maxRung, 0);
+}
+
 TEST(CaseReader, OverriddenValuesGoThroughTheSameValidation) {
   const CaseError e = errorOf(kSod, {"regions.1.density=-1"});
   EXPECT_EQ(e.source(), "--set");
