@@ -15,8 +15,8 @@ import sys
 from collections import defaultdict
 from datetime import datetime, timezone
 
-COLUMNS = ["name", "threads", "particles", "steps", "wall_s", "particle_steps_per_s", "pairs_per_s",
-           "peak_rss_mb", "bytes_per_particle", "kind", "process_wall_s", "load1", "repeats"]
+COLUMNS = ["name", "threads", "particles", "steps", "particle_updates", "wall_s", "particle_steps_per_s",
+           "pairs_per_s", "energy_error", "peak_rss_mb", "bytes_per_particle", "kind", "process_wall_s", "load1", "repeats"]
 
 # The targets of issue #6.
 FULL_SEP_WALL_S = 60.0
@@ -24,6 +24,10 @@ RHS_2D_PAIRS_PER_S = 1.5e8
 SPEEDUP_2 = 1.8
 SCALING_SPREAD = 0.20
 BYTES_PER_PARTICLE = 1024.0
+# The targets of issue #14: the wall times on 2 threads, and the SEP case's energy balance.
+INDIVIDUAL_FULL_SEP_WALL_S = 60.0
+INDIVIDUAL_COARSE_SEP_WALL_S = 8.0
+INDIVIDUAL_ENERGY = 1e-4
 
 SCALING_FAMILY = "RhsMls2DAxisymmetric"
 SEARCH_FAMILIES = ("NeighbourSweep2D", "VerletListTraversal2D")
@@ -42,7 +46,11 @@ FAMILY_LABEL = {
 E2E_LABEL = {"tnt_slab": "TNT slab, N = 1000 (1D)", "sep_coarse": "SEP charge, dx = 1 mm (2D r-z)",
              "sep_full": "SEP charge, dx = 0.5 mm (2D r-z)",
              "sep_coarse_mls": "SEP charge, dx = 1 mm, the paper's MLS form (2D r-z)",
-             "sep_full_mls": "SEP charge, dx = 0.5 mm, the paper's MLS form (2D r-z)"}
+             "sep_full_mls": "SEP charge, dx = 0.5 mm, the paper's MLS form (2D r-z)",
+             "sep_coarse_ind": "SEP charge, dx = 1 mm, individual time steps (2D r-z)",
+             "sep_full_ind": "SEP charge, dx = 0.5 mm, individual time steps (2D r-z)",
+             "tnt_charge": "TNT charge in water, dx = 1 mm (2D r-z)",
+             "tnt_charge_ind": "TNT charge in water, dx = 1 mm, individual time steps (2D r-z)"}
 
 
 def list_bytes(label):
@@ -121,6 +129,8 @@ def read_e2e(path):
                 "name": r["name"], "threads": int(r["threads"]), "particles": s["particles"], "steps": s["steps"],
                 "wall_s": s["wall_seconds"], "particle_steps_per_s": s["particle_steps_per_second"],
                 "pairs_per_s": s["pairs_per_second"], "peak_rss_mb": rss_mb,
+                "particle_updates": s.get("time_stepping", {}).get("particle_steps"),
+                "energy_error": s.get("conservation", {}).get("energy_balance_error"),
                 "bytes_per_particle": rss_mb * 1e6 / s["particles"] if rss_mb else None,
                 "process_wall_s": process_wall, "load1": float(r["load1"]), "status": s.get("status"),
             })
@@ -220,17 +230,22 @@ def markdown(e2e, micro, load_start, load_end, quick):
 
     sp = speedups_e2e(e2e)
     out += ["## End-to-end runs", "",
-            "| run | threads | particles | steps | wall [s] | particle-steps/s | pairs/s | peak RSS [MB] | "
-            "bytes/particle | 2-thread speed-up | load at start |",
-            "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+            "| run | threads | particles | steps | particle updates | wall [s] | particle-steps/s | pairs/s | "
+            "peak RSS [MB] | bytes/particle | energy error | 2-thread speed-up | load at start |",
+            "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for r in sorted(e2e, key=lambda r: (list(E2E_LABEL).index(r["name"]) if r["name"] in E2E_LABEL else 9, r["threads"])):
         best = f" (best of {r['repeats']})" if r["repeats"] > 1 else ""
         status = "" if r["status"] in (None, "completed") else f" [{r['status']}]"
         out.append(f"| {E2E_LABEL.get(r['name'], r['name'])}{status} | {r['threads']} | {r['particles']} | {r['steps']} | "
+                   f"{fmt(r['particle_updates'], '.3g')} | "
                    f"{r['wall_s']:.2f}{best} | {r['particle_steps_per_s']:.3g} | {r['pairs_per_s']:.3g} | "
                    f"{fmt(r['peak_rss_mb'], '.1f')} | {fmt(r['bytes_per_particle'], '.0f')} | "
+                   f"{fmt(r['energy_error'], '.2g')} | "
                    f"{fmt(sp.get(r['name']) if r['threads'] == 2 else None, '.2f')} | {r['load1']:.2f} |")
-    out += ["", "wall: the solver's own wall time (summary.json `wall_seconds`, set-up and writing included); "
+    out += ["", "steps: time levels (with individual time steps, the levels at which some particle is "
+            "evaluated); particle updates: the particles evaluated, summed over the levels "
+            "(summary.json `time_stepping.particle_steps`); energy error: `conservation.energy_balance_error`.",
+            "", "wall: the solver's own wall time (summary.json `wall_seconds`, set-up and writing included); "
             "peak RSS from `/usr/bin/time -v`. The TNT slab has fewer particles than the parallel threshold "
             "(2048), so it runs serially on 2 threads; its bytes/particle are the process's fixed cost.", ""]
     mb = marginal_bytes(e2e)
@@ -325,6 +340,19 @@ def markdown(e2e, micro, load_start, load_end, quick):
     ]
     out += ["## Targets (issue #6)", "", "| target | goal | measured | |", "|---|---|---|---|"]
     out += [f"| {a} | {b} | {c} | {d} |" for a, b, c, d in rows]
+    out.append("")
+    # The targets of issue #14 (individual time steps).
+    ind = []
+    for size, goal in (("full", INDIVIDUAL_FULL_SEP_WALL_S), ("coarse", INDIVIDUAL_COARSE_SEP_WALL_S)):
+        r, g = by.get((f"sep_{size}_ind", 2)), by.get((f"sep_{size}", 2))
+        ind.append((f"{size} SEP, individual steps, 2 threads", f"≤ {goal:.0f} s",
+                    f"{r['wall_s']:.1f} s" + (f" (global {g['wall_s']:.1f} s: {g['wall_s'] / r['wall_s']:.2f}x)" if g else "")
+                    if r else "not run", verdict(r["wall_s"] <= goal) if r else "–"))
+        ind.append((f"{size} SEP, individual steps, energy balance", f"≤ {INDIVIDUAL_ENERGY:.0e}",
+                    fmt(r["energy_error"], ".2g") if r else "not run",
+                    verdict(abs(r["energy_error"]) <= INDIVIDUAL_ENERGY) if r and r["energy_error"] is not None else "–"))
+    out += ["## Targets (issue #14)", "", "| target | goal | measured | |", "|---|---|---|---|"]
+    out += [f"| {a} | {b} | {c} | {d} |" for a, b, c, d in ind]
     out.append("")
     return "\n".join(out)
 

@@ -74,9 +74,15 @@ if [[ ${BENCH_E2E:-1} != 0 ]]; then
   # The SEP case in its own formulation (conservative MLS) and in the paper's MLS form.
   for t in 1 2; do e2e sep_coarse "$t" 1 cases/sep_cylinder.toml particles.dx=1e-3; done
   e2e sep_coarse_mls 2 1 cases/sep_cylinder.toml particles.dx=1e-3 solver.formulation=mls
+  # Individual (block) time steps against the global step, on the same cases.
+  for t in 1 2; do e2e sep_coarse_ind "$t" 1 cases/sep_cylinder.toml particles.dx=1e-3 solver.time_stepping=individual; done
+  for m in global individual; do
+    e2e "tnt_charge$([[ $m == individual ]] && echo _ind)" 2 1 cases/tnt_charge_in_water.toml solver.time_stepping=$m
+  done
   if [[ $quick != 1 ]]; then
     for t in 1 2; do e2e sep_full "$t" 1 cases/sep_cylinder.toml; done  # its own dx = 0.5 mm
     e2e sep_full_mls 2 1 cases/sep_cylinder.toml solver.formulation=mls
+    for t in 1 2; do e2e sep_full_ind "$t" 1 cases/sep_cylinder.toml solver.time_stepping=individual; done
   fi
 fi
 

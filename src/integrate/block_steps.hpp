@@ -29,6 +29,7 @@ class BlockSteps {
  public:
   static constexpr int kTickBits = 40;
   static constexpr std::int64_t kTicks = std::int64_t{1} << kTickBits;  ///< one big step
+  static constexpr double kTickSeconds = 1.0 / static_cast<double>(kTicks);  ///< 2^−40: scaling by it is exact
 
   /// Start a big step of dtBig seconds for n particles, at tick 0.
   void startBigStep(std::size_t n, double dtBig) {
@@ -53,7 +54,7 @@ class BlockSteps {
   double powerAtBegin(std::size_t i) const { return powerBegin_[i]; }
 
   /// Ticks to seconds: exact for the power-of-two lengths (a scaling of Δ).
-  double seconds(std::int64_t ticks) const { return dtBig_ * std::ldexp(static_cast<double>(ticks), -kTickBits); }
+  double seconds(std::int64_t ticks) const { return dtBig_ * (static_cast<double>(ticks) * kTickSeconds); }
 
   /// The length in ticks of a step that starts at tick `at` for a particle whose own
   /// stable step is dt: the longest 2^−r Δ ≤ dt of which `at` is a multiple; 0 when dt is

@@ -371,16 +371,26 @@ class Simulation {
       const std::int64_t ratioI = limiterRatioOf(i, ratio);
       std::int64_t shortest = std::numeric_limits<std::int64_t>::max();
       auto& wakes = wakes_[static_cast<std::size_t>(omp_get_thread_num())];
-      cells_.forEachCandidate(xi, sweep, [&](std::uint32_t j) {
-        if (j >= nReal || j == i) return;
-        double r2 = 0.0;
-        for (int k = 0; k < D; ++k) r2 += (P_.x[k][j] - xi[k]) * (P_.x[k][j] - xi[k]);
-        const double reach = CubicSpline<D>::kSupport * std::max(hi, P_.h[j]);
-        if (r2 >= reach * reach) return;
-        const bool due = blocks_.due(j);
-        const std::int64_t lenJ = due ? length_[j] : blocks_.end(j) - blocks_.begin(j);
-        shortest = std::min(shortest, lenJ);
-        if (!due && lenJ > limiterRatioOf(j, ratio) * len && blocks_.end(j) > now + len) wakes.push_back({j, now + len});
+      const std::uint32_t* order = cells_.order().data();
+      cells_.forEachCandidateRun(xi, sweep, [&](const std::uint32_t* first, const std::uint32_t* last) {
+        for (auto c = first - order; c != last - order; ++c) {
+          // Positions from the cell-ordered copy: contiguous along the run.
+          double r2 = 0.0;
+          for (int k = 0; k < D; ++k) {
+            const double d = cells_.sortedPosition(k)[c] - xi[k];
+            r2 += d * d;
+          }
+          if (r2 >= sweep * sweep) continue;
+          const std::uint32_t j = order[c];
+          if (j >= nReal || j == i) continue;
+          const double reach = CubicSpline<D>::kSupport * std::max(hi, P_.h[j]);
+          if (r2 >= reach * reach) continue;
+          const bool due = blocks_.due(j);
+          const std::int64_t lenJ = due ? length_[j] : blocks_.end(j) - blocks_.begin(j);
+          shortest = std::min(shortest, lenJ);
+          if (!due && lenJ > limiterRatioOf(j, ratio) * len && blocks_.end(j) > now + len)
+            wakes.push_back({j, now + len});
+        }
       });
       limited_[i] = shortest == std::numeric_limits<std::int64_t>::max()
                         ? len
