@@ -4,7 +4,6 @@
 #include <fmt/format.h>
 
 #include <sstream>
-#include <tuple>
 
 #include "core/error.hpp"
 #include "core/version.hpp"
@@ -13,33 +12,6 @@
 namespace undex {
 
 namespace {
-
-/// Every particle array under its dataset name: f(name, array, perReal) with perReal true
-/// for the derivatives (nReal entries) and false for the state (real and mirror). One list
-/// for writing and reading, so the two cannot drift apart.
-template <class Ps, class F>
-void forEachParticleArray(Ps& P, F&& f) {
-  constexpr int D = static_cast<int>(std::tuple_size_v<std::remove_cvref_t<decltype(P.x)>>);
-  for (int k = 0; k < D; ++k) f(fmt::format("x{}", k), P.x[k], false);
-  for (int k = 0; k < D; ++k) f(fmt::format("v{}", k), P.v[k], false);
-  f("m", P.m, false);
-  f("rho", P.rho, false);
-  f("e", P.e, false);
-  f("h", P.h, false);
-  f("p", P.p, false);
-  f("c", P.c, false);
-  f("mat", P.mat, false);
-  f("id", P.id, false);
-  f("burn", P.burn, false);
-  f("t_light", P.tLight, false);
-  for (int k = 0; k < D; ++k) f(fmt::format("a{}", k), P.a[k], true);
-  f("drho", P.drho, true);
-  f("de", P.de, true);
-  f("dh", P.dh, true);
-  f("max_mu", P.maxMu, true);
-  f("boundary_power", P.boundaryPower, true);
-  f("fallback", P.fallback, true);
-}
 
 std::string appendedFilesText(const std::vector<std::pair<std::string, std::uint64_t>>& files) {
   std::string s;
@@ -123,7 +95,8 @@ void writeCheckpoint(const std::filesystem::path& file, const Checkpoint<D>& c) 
 
     f.createGroup("particles");
     f.setAttribute("particles", "n_real", std::uint64_t{s.particles.nReal});
-    forEachParticleArray(s.particles, [&](const std::string& name, const auto& v, bool) { f.writeArray("particles/" + name, v); });
+    s.particles.forEachField(
+        [&](const FieldInfo& field, const auto& v) { f.writeArray("particles/" + field.key(), v); });
 
     f.createGroup("interface");
     for (int k = 0; k < D; ++k) {
@@ -188,12 +161,15 @@ Checkpoint<D> readCheckpoint(const std::filesystem::path& file) {
     P.nReal = f.attribute<std::uint64_t>("particles", "n_real");
     std::size_t nState = 0;
     bool first = true;
-    forEachParticleArray(P, [&](const std::string& name, auto& v, bool perReal) {
-      v = f.readArray<typename std::decay_t<decltype(v)>::value_type>("particles/" + name);
+    // Every field of the registry: the state for real and mirror particles, the rest for
+    // the real ones.
+    P.forEachField([&](const FieldInfo& field, auto& v) {
+      v = f.readArray<typename std::decay_t<decltype(v)>::value_type>("particles/" + field.key());
+      const bool perReal = field.role != FieldRole::State;
       if (!perReal && first) nState = v.size(), first = false;
       const std::size_t want = perReal ? P.nReal : nState;
       if (v.size() != want || nState < P.nReal)
-        throw std::runtime_error(fmt::format("particles/{} has {} entries, expected {}", name, v.size(), want));
+        throw std::runtime_error(fmt::format("particles/{} has {} entries, expected {}", field.key(), v.size(), want));
     });
     std::vector<bool> seen(P.nReal, false);
     for (std::size_t i = 0; i < P.nReal; ++i) {

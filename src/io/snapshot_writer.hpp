@@ -2,7 +2,9 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <fmt/format.h>
@@ -12,8 +14,9 @@
 
 namespace undex {
 
-/// Writes DIR/snapshots/NNNN.csv with columns <axes>, v<axes>, rho, p, e, h, mat and, when
-/// the case has an explosive, burn (real particles in their initial order) and keeps
+/// Writes DIR/snapshots/NNNN.csv with columns <axes>, v<axes>, then the particle fields
+/// flagged kInCsv in registry order (rho, p, e, h, mat and, when the case has an
+/// explosive, burn), one row per real particle in id order, and keeps
 /// DIR/snapshots/index.csv (index,time,file) up to date after every snapshot.
 class SnapshotWriter {
  public:
@@ -28,21 +31,33 @@ class SnapshotWriter {
     {
       AtomicFile f(dir_ / name);
       auto& out = f.stream();
+      // Positions and velocities, then the registry's CSV fields in its order.
       std::string header;
       for (const auto& a : axes_) header += a + ",";
       for (const auto& a : axes_) header += "v" + a + ",";
-      header += withBurn_ ? "rho,p,e,h,mat,burn\n" : "rho,p,e,h,mat\n";
-      out << header;
-      // Real particles in their initial order, whatever the current sort.
-      const std::vector<std::size_t> byId = orderById(P);
+      std::vector<std::function<void(fmt::memory_buffer&, std::size_t)>> columns;
+      P.forEachField([&](const FieldInfo& field, const auto& vec) {
+        if (!inSnapshot(field, kInCsv, withBurn_)) return;
+        if (!columns.empty()) header += ',';
+        header += field.key();
+        columns.emplace_back([&vec, digits = field.digits](fmt::memory_buffer& buf, std::size_t i) {
+          if constexpr (std::is_floating_point_v<std::decay_t<decltype(vec[i])>>)
+            fmt::format_to(std::back_inserter(buf), "{:.{}g}", vec[i], digits);
+          else
+            fmt::format_to(std::back_inserter(buf), "{}", vec[i]);
+        });
+      });
+      out << header << '\n';
+      // Real particles in id order, whatever the current sort.
       fmt::memory_buffer buf;
-      for (const std::size_t i : byId) {
+      for (const std::size_t i : orderById(P)) {
         buf.clear();
         for (int k = 0; k < D; ++k) fmt::format_to(std::back_inserter(buf), "{:.10g},", P.x[k][i]);
         for (int k = 0; k < D; ++k) fmt::format_to(std::back_inserter(buf), "{:.10g},", P.v[k][i]);
-        fmt::format_to(std::back_inserter(buf), "{:.10g},{:.10g},{:.10g},{:.10g},{}", P.rho[i], P.p[i], P.e[i],
-                       P.h[i], P.mat[i]);
-        if (withBurn_) fmt::format_to(std::back_inserter(buf), ",{:.6g}", P.burn[i]);
+        for (std::size_t col = 0; col < columns.size(); ++col) {
+          if (col > 0) buf.push_back(',');
+          columns[col](buf, i);
+        }
         buf.push_back('\n');
         out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
       }

@@ -63,8 +63,9 @@ inline vtk::DataArray revolvedVector(std::string name, const std::vector<std::si
 }  // namespace vtu_detail
 
 /// Writes DIR/snapshots/NNNN.vtu: every real particle, in id order, as a VTK_VERTEX cell
-/// at its position padded to 3D, with point data velocity (3 components, padded), rho, p,
-/// e, h, mat (Int32), id (Int64) and, when the case has an explosive, burn; and keeps
+/// at its position padded to 3D, with point data velocity (3 components, padded), then
+/// the particle fields flagged kInVtu in registry order (rho, p, e, h, mat (Int32), id
+/// (Int64) and, when the case has an explosive, burn); and keeps
 /// DIR/snapshots/snapshots.pvd (each file at its time) up to date after every snapshot.
 /// With `revolveSegments` = N > 0 (axisymmetric runs) also NNNN_3d.vtu: each particle as
 /// a ring of N points at θ_s = 2πs/N, (r cos θ_s, r sin θ_s, z), velocity
@@ -87,11 +88,11 @@ class VtuWriter {
     using namespace vtu_detail;
     const std::string stem = fmt::format("{:04d}", planar_.size());
     const std::vector<std::size_t> byId = orderById(P);
-    std::vector<vtk::DataArray> fields{paddedVector<D>("velocity", byId, P.v), scalarField("rho", byId, P.rho),
-                                       scalarField("p", byId, P.p),          scalarField("e", byId, P.e),
-                                       scalarField("h", byId, P.h),          scalarField("mat", byId, P.mat),
-                                       scalarField("id", byId, P.id)};
-    if (withBurn_) fields.push_back(scalarField("burn", byId, P.burn));
+    // The velocity, then the registry's VTU fields in its order.
+    std::vector<vtk::DataArray> fields{paddedVector<D>("velocity", byId, P.v)};
+    P.forEachField([&](const FieldInfo& field, const auto& vec) {
+      if (inSnapshot(field, kInVtu, withBurn_)) fields.push_back(scalarField(field.key(), byId, vec));
+    });
     vtk::writeVertexGrid(dir_ / (stem + ".vtu"), byId.size(), paddedVector<D>("points", byId, P.x), fields, time);
     planar_.push_back({time, stem + ".vtu"});
     vtk::writeCollection(dir_ / "snapshots.pvd", planar_);

@@ -557,27 +557,7 @@ class Simulation {
       for (std::size_t s = 0; s < n; ++s) tmp[s] = vec[order[s]];
       std::copy(tmp, tmp + n, vec.begin());
     };
-    for (int k = 0; k < D; ++k) {
-      permute(P_.x[k]);
-      permute(P_.v[k]);
-      permute(P_.a[k]);
-    }
-    permute(P_.m);
-    permute(P_.rho);
-    permute(P_.e);
-    permute(P_.h);
-    permute(P_.p);
-    permute(P_.c);
-    permute(P_.mat);
-    permute(P_.id);
-    permute(P_.burn);
-    permute(P_.tLight);
-    permute(P_.drho);
-    permute(P_.de);
-    permute(P_.dh);
-    permute(P_.maxMu);
-    permute(P_.boundaryPower);
-    permute(P_.fallback);
+    P_.forEachField([&](const FieldInfo&, auto& vec) { permute(vec); });  // every field has n entries now
   }
 
   /// Stop with a diagnostic on NaN, non-positive density or smoothing length.

@@ -29,30 +29,13 @@ template <int D>
 void expectSameState(const typename Simulation<D>::State& a, const typename Simulation<D>::State& b) {
   const Particles<D>&P = a.particles, &Q = b.particles;
   EXPECT_EQ(P.nReal, Q.nReal);
+  Particles<D>::zipFields(
+      [](const FieldInfo& f, const auto& p, const auto& q) { expectSameBits(p, q, f.key()); }, P, Q);
   for (int k = 0; k < D; ++k) {
     const std::string s = std::to_string(k);
-    expectSameBits(P.x[k], Q.x[k], "x" + s);
-    expectSameBits(P.v[k], Q.v[k], "v" + s);
-    expectSameBits(P.a[k], Q.a[k], "a" + s);
     expectSameBits(a.markerX[k], b.markerX[k], "marker x" + s);
     expectSameBits(a.markerV[k], b.markerV[k], "marker v" + s);
   }
-  expectSameBits(P.m, Q.m, "m");
-  expectSameBits(P.rho, Q.rho, "rho");
-  expectSameBits(P.e, Q.e, "e");
-  expectSameBits(P.h, Q.h, "h");
-  expectSameBits(P.p, Q.p, "p");
-  expectSameBits(P.c, Q.c, "c");
-  expectSameBits(P.mat, Q.mat, "mat");
-  expectSameBits(P.id, Q.id, "id");
-  expectSameBits(P.burn, Q.burn, "burn");
-  expectSameBits(P.tLight, Q.tLight, "tLight");
-  expectSameBits(P.drho, Q.drho, "drho");
-  expectSameBits(P.de, Q.de, "de");
-  expectSameBits(P.dh, Q.dh, "dh");
-  expectSameBits(P.maxMu, Q.maxMu, "maxMu");
-  expectSameBits(P.boundaryPower, Q.boundaryPower, "boundaryPower");
-  expectSameBits(P.fallback, Q.fallback, "fallback");
   ASSERT_EQ(a.envelope.size(), b.envelope.size());
   for (std::size_t i = 0; i < a.envelope.size(); ++i) {
     const std::string s = " of id " + std::to_string(i);
