@@ -95,6 +95,12 @@ struct Particles {
   std::vector<double> boundaryPower;
   std::vector<std::uint8_t> fallback;  ///< 1 when the MLS matrix was ill-conditioned
 
+  // Diagnostics (owned only): the largest pressure the particle has seen after a step,
+  // when, and where it was then (−∞, 0 and 0 before the first step).
+  std::vector<double> peakP;                ///< [Pa]
+  std::vector<double> peakT;                ///< [s]
+  std::array<std::vector<double>, D> peakX;  ///< [m]
+
   /// Calls f(info, field of ps...) for every field of the sets `ps` (the same field of
   /// each), in registry order. The one list of the fields.
   template <class F, class... Ps>
@@ -120,6 +126,10 @@ struct Particles {
     f(FieldInfo{.name = "max_mu", .role = R::Derivative}, ps.maxMu...);
     f(FieldInfo{.name = "boundary_power", .role = R::Derivative}, ps.boundaryPower...);
     f(FieldInfo{.name = "fallback", .role = R::Derivative}, ps.fallback...);
+    f(FieldInfo{.name = "peak_p", .role = R::Diagnostic, .fill = -std::numeric_limits<double>::infinity()},
+      ps.peakP...);
+    f(FieldInfo{.name = "peak_t", .role = R::Diagnostic}, ps.peakT...);
+    for (int k = 0; k < D; ++k) f(FieldInfo{.name = "peak_x", .component = k, .role = R::Diagnostic}, ps.peakX[k]...);
   }
   /// f(info, field) for every field: a std::vector of double, int32_t, int64_t or uint8_t.
   template <class F>

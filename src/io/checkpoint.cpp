@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -34,7 +35,11 @@ std::vector<std::pair<std::string, std::uint64_t>> parseAppendedFiles(const std:
 void checkHeader(const Hdf5File& f) {
   const auto format = f.attribute<std::int64_t>(".", "format");
   if (format != kCheckpointFormat)
-    throw std::runtime_error(fmt::format("checkpoint format {}, this undex reads format {}", format, kCheckpointFormat));
+    throw std::runtime_error(fmt::format("checkpoint format {}, this undex reads format {}{}", format, kCheckpointFormat,
+                                         format < kCheckpointFormat
+                                             ? " (written by an older undex: continue it with that version, or run "
+                                               "the case again)"
+                                             : ""));
   const std::string version = f.stringAttribute(".", "undex_version");
   if (version != kVersion)
     throw std::runtime_error(fmt::format("written by undex {}, this is undex {}; a run continues bit for bit only with "
@@ -104,16 +109,6 @@ void writeCheckpoint(const std::filesystem::path& file, const Checkpoint<D>& c) 
       f.writeArray(fmt::format("interface/v{}", k), s.markerV[k]);
     }
 
-    f.createGroup("envelope");
-    std::vector<double> col(s.envelope.size());
-    auto column = [&](const std::string& name, auto get) {
-      for (std::size_t i = 0; i < s.envelope.size(); ++i) col[i] = get(s.envelope[i]);
-      f.writeArray("envelope/" + name, col);
-    };
-    column("p", [](const auto& pk) { return pk.p; });
-    column("t", [](const auto& pk) { return pk.t; });
-    for (int k = 0; k < D; ++k) column(fmt::format("x{}", k), [k](const auto& pk) { return pk.x[k]; });
-
     const OutputProgress& o = c.output;
     f.createGroup("output");
     f.setAttribute("output", "next_snapshot", std::uint64_t{o.nextSnapshot});
@@ -171,30 +166,18 @@ Checkpoint<D> readCheckpoint(const std::filesystem::path& file) {
       if (v.size() != want || nState < P.nReal)
         throw std::runtime_error(fmt::format("particles/{} has {} entries, expected {}", field.key(), v.size(), want));
     });
-    std::vector<bool> seen(P.nReal, false);
-    for (std::size_t i = 0; i < P.nReal; ++i) {
-      const auto id = P.id[i];
-      if (id < 0 || static_cast<std::size_t>(id) >= P.nReal || seen[static_cast<std::size_t>(id)])
-        throw std::runtime_error(fmt::format("particles/id: {} at {} is not a permutation of 0..{}", id, i, P.nReal - 1));
-      seen[static_cast<std::size_t>(id)] = true;
-    }
+    std::vector<std::int64_t> ids(P.id.begin(), P.id.begin() + static_cast<std::ptrdiff_t>(P.nReal));
+    std::sort(ids.begin(), ids.end());
+    if (!ids.empty() && ids.front() < 0)
+      throw std::runtime_error(fmt::format("particles/id: a real particle has id {}", ids.front()));
+    if (const auto twice = std::adjacent_find(ids.begin(), ids.end()); twice != ids.end())
+      throw std::runtime_error(fmt::format("particles/id: two real particles have id {}", *twice));
 
     for (int k = 0; k < D; ++k) {
       s.markerX[k] = f.readArray<double>(fmt::format("interface/x{}", k));
       s.markerV[k] = f.readArray<double>(fmt::format("interface/v{}", k));
       if (s.markerX[k].size() != s.markerX[0].size() || s.markerV[k].size() != s.markerX[0].size())
         throw std::runtime_error("interface: the marker arrays differ in length");
-    }
-
-    const std::vector<double> pk = f.readArray<double>("envelope/p"), tk = f.readArray<double>("envelope/t");
-    if (pk.size() != P.nReal || tk.size() != P.nReal)
-      throw std::runtime_error(fmt::format("envelope: {} entries, expected {}", pk.size(), P.nReal));
-    s.envelope.resize(P.nReal);
-    for (std::size_t i = 0; i < P.nReal; ++i) s.envelope[i].p = pk[i], s.envelope[i].t = tk[i];
-    for (int k = 0; k < D; ++k) {
-      const std::vector<double> xk = f.readArray<double>(fmt::format("envelope/x{}", k));
-      if (xk.size() != P.nReal) throw std::runtime_error(fmt::format("envelope/x{}: {} entries", k, xk.size()));
-      for (std::size_t i = 0; i < P.nReal; ++i) s.envelope[i].x[k] = xk[i];
     }
 
     OutputProgress& o = c.output;

@@ -13,7 +13,9 @@
 namespace undex {
 
 /// The layout of the file (docs/outputs.md § checkpoint.h5); bumped when it changes.
-inline constexpr std::int64_t kCheckpointFormat = 1;
+/// 2: the peak-pressure envelope moved into particles/ (peak_p, peak_t, peak_x0…, in
+/// memory order), ids stable (with gaps after a cut-out).
+inline constexpr std::int64_t kCheckpointFormat = 2;
 
 /// Where the outputs of a run stand: what run.cpp keeps besides the Simulation, so that a
 /// restarted run writes what the uninterrupted one would have.
@@ -43,15 +45,16 @@ struct OutputProgress {
 ///   piston_          rebuilt likewise: radius and velocity depend only on t
 ///   layer_           saved: marker positions and velocities; its parameters come from
 ///                    the case; its marker cell list is scratch, rebuilt by addForce()
-///   envelope_        saved: p, t, x per particle id
 ///   cutCount_        rebuilt by the cut-out (a function of the case); saved and checked
 ///   boundaryPower_   saved: the next step's trapezoid for boundaryWork_ starts from it
 ///   boundaryWork_    saved
 ///   P_               saved whole, in memory order (the order of every neighbour sum):
-///                    the state of the real particles and of the mirror particles the
-///                    last evaluate() made, and the derivatives of that evaluate() (a,
-///                    ρ̇, ė, ḣ start the next kick-drift; max|μ|, c and a set the next dt;
-///                    boundaryPower and fallback are outputs of it); nReal
+///                    every field of the registry (Particles::zipFields): the state of
+///                    the real particles and of the mirror particles the last evaluate()
+///                    made, the derivatives of that evaluate() (a, ρ̇, ė, ḣ start the next
+///                    kick-drift; max|μ|, c and a set the next dt; boundaryPower and
+///                    fallback are outputs of it) and the peak-pressure envelope (peak_p,
+///                    peak_t, peak_x of each real particle); nReal
 ///   cells_           rebuilt from the saved P_ with the saved cell size and query
 ///                    radius (the h it was built with is gone after the final kick)
 ///   integrator_      not saved: its half-step values are written by kickDrift() and
@@ -92,7 +95,7 @@ template <int D>
 void writeCheckpoint(const std::filesystem::path& file, const Checkpoint<D>& c);
 
 /// Reads and checks a whole checkpoint (header as readCheckpointInfo, dimension D, the
-/// arrays' lengths and ids consistent). Throws CheckpointError naming the file.
+/// arrays' lengths consistent, ids unique and not negative). Throws CheckpointError naming the file.
 template <int D>
 Checkpoint<D> readCheckpoint(const std::filesystem::path& file);
 

@@ -79,12 +79,12 @@ class DiagnosticsWriter {
     out << "p_max,t_max\n";
     const auto& P = sim.particles();
     const auto byId = orderById(P);
-    const auto& env = sim.envelope();
-    for (std::size_t id = 0; id < byId.size(); ++id) {
-      if (cls_.explosive[static_cast<std::size_t>(P.mat[byId[id]])]) continue;
-      for (int k = 0; k < D; ++k) out << fmt::format("{:.9g},", initial[id][k]);
-      for (int k = 0; k < D; ++k) out << fmt::format("{:.9g},", env[id].x[k]);
-      out << fmt::format("{:.6g},{:.9g}\n", env[id].p, env[id].t);
+    for (std::size_t r = 0; r < byId.size(); ++r) {  // initial[r]: the r-th in id order at the start
+      const std::size_t i = byId[r];
+      if (cls_.explosive[static_cast<std::size_t>(P.mat[i])]) continue;
+      for (int k = 0; k < D; ++k) out << fmt::format("{:.9g},", initial[r][k]);
+      for (int k = 0; k < D; ++k) out << fmt::format("{:.9g},", P.peakX[k][i]);
+      out << fmt::format("{:.6g},{:.9g}\n", P.peakP[i], P.peakT[i]);
     }
     f.commit();
     gauges_.finish();

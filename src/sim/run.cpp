@@ -133,12 +133,16 @@ std::string infoTyped(const CaseSpec& c) {
 constexpr const char* kRestartKeys[] = {"output.progress_seconds", "output.checkpoint_interval",
                                         "output.checkpoint_wall_seconds", "time.max_steps"};
 
-/// The real particles' positions by id.
+/// The real particles' positions in id order (ids are stable: the r-th of a run is the
+/// same particle at its start and its end).
 template <int D>
 std::vector<std::array<double, D>> positionsById(const Particles<D>& P) {
-  std::vector<std::array<double, D>> x(P.nReal);
-  for (std::size_t i = 0; i < P.nReal; ++i)
-    for (int k = 0; k < D; ++k) x[static_cast<std::size_t>(P.id[i])][k] = P.x[k][i];
+  std::vector<std::array<double, D>> x;
+  x.reserve(P.nReal);
+  for (const std::size_t i : orderById(P)) {
+    std::array<double, D>& xi = x.emplace_back();
+    for (int k = 0; k < D; ++k) xi[k] = P.x[k][i];
+  }
   return x;
 }
 

@@ -104,7 +104,6 @@ class Simulation {
     for (const auto& m : c.materials)
       pressureFloor_.push_back(m.pressureFloor ? *m.pressureFloor : -std::numeric_limits<double>::infinity());
     seedInterface();
-    envelope_.assign(P_.nReal, Peak{});
     sortByCell();
     updateEos();
     evaluate();
@@ -130,13 +129,6 @@ class Simulation {
   double boundaryWork() const { return boundaryWork_; }
   const CaseSpec& spec() const { return case_; }
   const std::vector<ExplosiveInfo>& explosives() const { return explosives_; }
-  /// The largest pressure a particle has seen, when, and where it was then.
-  struct Peak {
-    double p = -std::numeric_limits<double>::infinity();
-    double t = 0.0;
-    Vec<D> x{};
-  };
-  const std::vector<Peak>& envelope() const { return envelope_; }  ///< indexed by particle id
   const InterfaceLayer<D>& interfaceLayer() const { return layer_; }
   const CellList<D>& cells() const { return cells_; }
   std::size_t cutCount() const { return cutCount_; }
@@ -155,7 +147,6 @@ class Simulation {
   struct State {
     Particles<D> particles;  ///< real and mirror particles, derivatives of the last evaluate()
     std::array<std::vector<double>, D> markerX, markerV;  ///< interface markers
-    std::vector<Peak> envelope;
     RunCounters counters;
     double t = 0.0, dtFirst = 0.0, dtLast = 0.0;
     double boundaryPower = 0.0, boundaryWork = 0.0;
@@ -163,30 +154,31 @@ class Simulation {
     std::size_t cutCount = 0;
   };
   State state() const {
-    return State{P_, layer_.positions(), layer_.velocities(), envelope_, counters_, t_, dtFirst_, dtLast_,
+    return State{P_, layer_.positions(), layer_.velocities(), counters_, t_, dtFirst_, dtLast_,
                  boundaryPower_, boundaryWork_, cells_.cellSize(), cells_.defaultRadius(), cutCount_};
   }
   /// Continue from a saved state. *this must be freshly built from the same case: what the
   /// case determines stays, the rest is replaced. Throws std::invalid_argument when the
-  /// state does not fit the case (particle, marker or cut-out counts, masses, materials).
+  /// state does not fit the case (particle, marker or cut-out counts, ids, masses, materials).
   void restore(State s) {
     const Particles<D>& Q = s.particles;
     auto mismatch = [](const std::string& what) { throw std::invalid_argument("it does not fit its case: " + what); };
-    if (Q.nReal != P_.nReal || s.envelope.size() != envelope_.size())
-      mismatch(fmt::format("{} real particles, the case makes {}", Q.nReal, P_.nReal));
+    if (Q.nReal != P_.nReal) mismatch(fmt::format("{} real particles, the case makes {}", Q.nReal, P_.nReal));
     if (s.markerX[0].size() != layer_.size())
       mismatch(fmt::format("{} interface markers, the case lays {}", s.markerX[0].size(), layer_.size()));
     if (s.cutCount != cutCount_) mismatch(fmt::format("{} particles cut out, the case cuts {}", s.cutCount, cutCount_));
-    const std::vector<std::size_t> byId = orderById(P_);
-    for (std::size_t i = 0; i < Q.nReal; ++i) {
-      const std::size_t j = byId[static_cast<std::size_t>(Q.id[i])];
+    // The same ids, each with the same mass and material: both sets walked in id order.
+    const std::vector<std::size_t> mine = orderById(P_), theirs = orderById(Q);
+    for (std::size_t r = 0; r < mine.size(); ++r) {
+      const std::size_t i = theirs[r], j = mine[r];
+      if (Q.id[i] != P_.id[j])
+        mismatch(fmt::format("particle id {} where the case has id {}", Q.id[i], P_.id[j]));
       if (Q.m[i] != P_.m[j] || Q.mat[i] != P_.mat[j])
         mismatch(fmt::format("particle {} has mass {:g} and material {}, the case gives {:g} and {}", Q.id[i], Q.m[i],
                              Q.mat[i], P_.m[j], P_.mat[j]));
     }
     P_ = std::move(s.particles);
     layer_.restore(std::move(s.markerX), std::move(s.markerV));
-    envelope_ = std::move(s.envelope);
     counters_ = s.counters;
     t_ = s.t;
     dtFirst_ = s.dtFirst;
@@ -416,8 +408,7 @@ class Simulation {
       if (kept[i] != 0) keep.push_back(i);
     cutCount_ = P_.nReal - keep.size();
     if (cutCount_ == 0) return;
-    P_ = P_.select(keep);
-    for (std::size_t s = 0; s < P_.nReal; ++s) P_.id[s] = static_cast<std::int64_t>(s);  // ids stay 0..n-1
+    P_ = P_.select(keep);  // ids kept: stable, with gaps where particles were cut
   }
 
   /// Lay the interface markers on the faces of the explosives' regions that face another
@@ -527,18 +518,16 @@ class Simulation {
     layer_ = InterfaceLayer<D>(std::move(sites), p);
   }
 
-  /// Largest pressure each real particle has seen, when and where.
+  /// Largest pressure each real particle has seen, when and where (its peak fields).
   void updateEnvelope() {
     const auto n = static_cast<long>(P_.nReal);
-    // Ids are unique: each particle writes only its own slot.
 #pragma omp parallel for schedule(static) if (n > kParallelThreshold)
     for (long li = 0; li < n; ++li) {
       const auto i = static_cast<std::size_t>(li);
-      Peak& pk = envelope_[static_cast<std::size_t>(P_.id[i])];
-      if (P_.p[i] <= pk.p) continue;
-      pk.p = P_.p[i];
-      pk.t = t_;
-      for (int k = 0; k < D; ++k) pk.x[k] = P_.x[k][i];
+      if (P_.p[i] <= P_.peakP[i]) continue;
+      P_.peakP[i] = P_.p[i];
+      P_.peakT[i] = t_;
+      for (int k = 0; k < D; ++k) P_.peakX[k][i] = P_.x[k][i];
     }
   }
 
@@ -602,7 +591,6 @@ class Simulation {
   std::optional<RadialPiston<D>> piston_;
   InterfaceLayer<D> layer_;
   std::vector<double> pressureFloor_;  ///< per material, −∞ where none
-  std::vector<Peak> envelope_;
   std::size_t cutCount_ = 0;
   double boundaryPower_ = 0.0, boundaryWork_ = 0.0;
   Particles<D> P_;

@@ -150,6 +150,16 @@ TEST(Checkpoint, UnusableCheckpointsNameTheFileAndTheReason) {
       << versionError;
   EXPECT_NE(reason([&] { checkpointCase(old); }), "no CheckpointError");
 
+  // Ids are stable and unique, not positions: a repeated one is named.
+  Checkpoint<2> twice = ck;
+  twice.undexVersion = kVersion;
+  auto& ids = twice.state.particles.id;
+  ids[1] = ids[0];
+  const fs::path repeated = dir.path / "repeated_id.h5";
+  writeCheckpoint(repeated, twice);
+  EXPECT_EQ(reason([&] { readCheckpoint<2>(repeated); }),
+            fmt::format("checkpoint {}: particles/id: two real particles have id {}", repeated.string(), ids[0]));
+
   // The state of one case does not go into a Simulation of another.
   Simulation<2> other(testing::loadCase("sep_cylinder.toml", {"particles.dx=1.25e-3", "time.end=1e-6"}));
   try {

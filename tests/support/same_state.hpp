@@ -36,14 +36,6 @@ void expectSameState(const typename Simulation<D>::State& a, const typename Simu
     expectSameBits(a.markerX[k], b.markerX[k], "marker x" + s);
     expectSameBits(a.markerV[k], b.markerV[k], "marker v" + s);
   }
-  ASSERT_EQ(a.envelope.size(), b.envelope.size());
-  for (std::size_t i = 0; i < a.envelope.size(); ++i) {
-    const std::string s = " of id " + std::to_string(i);
-    expectSameBits(a.envelope[i].p, b.envelope[i].p, "envelope p" + s);
-    expectSameBits(a.envelope[i].t, b.envelope[i].t, "envelope t" + s);
-    for (int k = 0; k < D; ++k) expectSameBits(a.envelope[i].x[k], b.envelope[i].x[k], "envelope x" + s);
-    if (::testing::Test::HasFailure()) return;  // one report is enough
-  }
   EXPECT_EQ(a.counters.steps, b.counters.steps);
   EXPECT_EQ(a.counters.pairs, b.counters.pairs);
   EXPECT_EQ(a.counters.fallbacks, b.counters.fallbacks);

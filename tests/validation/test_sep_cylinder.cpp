@@ -31,21 +31,24 @@ TEST(SepCylinder, DetonationInterfaceSurfacePressureAndCutout) {
   }
   const auto& P = sim.particles();
   const double r0 = c.regions[1].boxMax[0], dx = c.particles.dx;
-  // Initial positions by id, and which water particles form the outer half of the
-  // cut-out's margin (reached by a signal at the cut-out speed only after the end time plus
-  // half the margin). The smeared front (a few h) may eat into the margin's inner half;
-  // nothing may reach its outer half.
+  // Initial positions in id order (ids are stable, so the r-th in id order is the same
+  // particle at the end), and which water particles form the outer half of the cut-out's
+  // margin (reached by a signal at the cut-out speed only after the end time plus half the
+  // margin). The smeared front (a few h) may eat into the margin's inner half; nothing may
+  // reach its outer half.
   std::vector<std::array<double, 2>> x0(P.nReal);
   std::vector<bool> band(P.nReal, false);
-  for (std::size_t i = 0; i < P.nReal; ++i) {
-    x0[static_cast<std::size_t>(P.id[i])] = {P.x[0][i], P.x[1][i]};
+  const auto byId0 = orderById(P);
+  for (std::size_t r = 0; r < P.nReal; ++r) {
+    const std::size_t i = byId0[r];
+    x0[r] = {P.x[0][i], P.x[1][i]};
     if (P.mat[i] != water) continue;
     double tReach = INFINITY;
     for (std::size_t j = 0; j < P.nReal; ++j)
       if (P.mat[j] == sep)
         tReach = std::min(tReach,
                           P.tLight[j] + std::hypot(P.x[0][i] - P.x[0][j], P.x[1][i] - P.x[1][j]) / c.cutout.speed);
-    band[static_cast<std::size_t>(P.id[i])] = tReach > tEnd + 0.5 * c.cutout.margin / c.cutout.speed;
+    band[r] = tReach > tEnd + 0.5 * c.cutout.margin / c.cutout.speed;
   }
   const double energy0 = sim.conservation().energy();
   std::vector<std::pair<double, double>> fronts;
@@ -66,14 +69,14 @@ TEST(SepCylinder, DetonationInterfaceSurfacePressureAndCutout) {
   for (std::size_t i = 0; i < P.nReal; ++i) gas += P.mat[i] == sep ? 1 : 0;
 
   // The water's peak pressure at the charge surface, away from the lit end.
-  const auto& env = sim.envelope();
   double surface = 0.0, bandPeak = 0.0;
   const auto byId = orderById(P);
-  for (std::size_t id = 0; id < env.size(); ++id) {
-    if (P.mat[byId[id]] != water) continue;
-    const auto& [r, z] = x0[id];
-    if (r > r0 && r < r0 + 2 * dx && z > 0.03 && z < 0.09) surface = std::max(surface, env[id].p);
-    if (band[id]) bandPeak = std::max(bandPeak, env[id].p);
+  for (std::size_t rank = 0; rank < byId.size(); ++rank) {
+    const std::size_t i = byId[rank];
+    if (P.mat[i] != water) continue;
+    const auto& [r, z] = x0[rank];
+    if (r > r0 && r < r0 + 2 * dx && z > 0.03 && z < 0.09) surface = std::max(surface, P.peakP[i]);
+    if (band[rank]) bandPeak = std::max(bandPeak, P.peakP[i]);
   }
   // The cone: a straight line r(z) fitted to the shock front at 3 ≤ r/r0 ≤ 6 on the upper
   // part of the charge (z above 0.3 z_det, clear of the rounded front around the lit end)
