@@ -34,12 +34,11 @@ std::vector<std::pair<std::string, std::uint64_t>> parseAppendedFiles(const std:
 
 void checkHeader(const Hdf5File& f) {
   const auto format = f.attribute<std::int64_t>(".", "format");
-  if (format != kCheckpointFormat)
-    throw std::runtime_error(fmt::format("checkpoint format {}, this undex reads format {}{}", format, kCheckpointFormat,
-                                         format < kCheckpointFormat
-                                             ? " (written by an older undex: continue it with that version, or run "
-                                               "the case again)"
-                                             : ""));
+  if (format != kCheckpointFormat) {
+    const char* older = " (written by an older undex: continue it with that version, or run the case again)";
+    throw std::runtime_error(fmt::format("checkpoint format {}, this undex reads format {}{}", format,
+                                         kCheckpointFormat, format < kCheckpointFormat ? older : ""));
+  }
   const std::string version = f.stringAttribute(".", "undex_version");
   if (version != kVersion)
     throw std::runtime_error(fmt::format("written by undex {}, this is undex {}; a run continues bit for bit only with "

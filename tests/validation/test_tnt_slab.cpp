@@ -40,7 +40,7 @@ SlabMeasure runSlab(int n, const char* formulation) {
   SlabMeasure m;
   m.n = n;
   const double e0 = sim.conservation().energy();
-  std::vector<double> lastBurn(sim.particles().nReal, 0.0);
+  std::vector<double> lastBurn(sim.particles().nReal, 0.0);  ///< in id order
   m.burnMinIncrease = 1.0;
   std::vector<std::pair<double, double>> fronts;
   auto& P = sim.particles();
@@ -48,12 +48,13 @@ SlabMeasure runSlab(int n, const char* formulation) {
     const double t = 2e-6 * k;
     while (sim.time() < t) sim.step(t);
     double front = 0.0, peak = 0.0;
-    for (std::size_t i = 0; i < P.nReal; ++i) {
+    const auto byId = orderById(P);
+    for (std::size_t r = 0; r < byId.size(); ++r) {
+      const std::size_t i = byId[r];
       if (P.p[i] > 0.5 * pcj) front = std::max(front, P.x[0][i]);
       peak = std::max(peak, P.p[i]);
-      const auto id = static_cast<std::size_t>(P.id[i]);
-      m.burnMinIncrease = std::min(m.burnMinIncrease, P.burn[i] - lastBurn[id]);
-      lastBurn[id] = P.burn[i];
+      m.burnMinIncrease = std::min(m.burnMinIncrease, P.burn[i] - lastBurn[r]);
+      lastBurn[r] = P.burn[i];
       m.burnInRange = m.burnInRange && P.burn[i] >= 0.0 && P.burn[i] <= 1.0;
     }
     if (k >= 2 && k <= 6) fronts.emplace_back(t, front);
