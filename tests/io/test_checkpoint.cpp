@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -108,6 +110,23 @@ TEST(Checkpoint, RestoreIntoTheCaseReadBackGivesTheSameState) {
   expectSameState<2>(ck.state, sim.state());
   EXPECT_EQ(sim.time(), ck.state.t);
   EXPECT_EQ(sim.counters().steps, 25);
+
+  // The cut-out keeps the lattice's ids (so they have gaps), and a state whose ids are not
+  // the case's does not go in.
+  const Particles<2>& P = ck.state.particles;
+  ASSERT_GT(sim.cutCount(), 0u);
+  const auto real = static_cast<std::ptrdiff_t>(P.nReal);
+  const std::int64_t maxId = *std::max_element(P.id.begin(), P.id.begin() + real);
+  EXPECT_GE(maxId, static_cast<std::int64_t>(P.nReal)) << "the ids were renumbered after the cut-out";
+  Simulation<2>::State other = ck.state;
+  other.particles.id[0] = maxId + 1;
+  Simulation<2> fresh(rc);
+  try {
+    fresh.restore(other);
+    ADD_FAILURE() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("where the case has id"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Checkpoint, UnusableCheckpointsNameTheFileAndTheReason) {
