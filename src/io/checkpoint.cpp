@@ -3,8 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <sstream>
-#include <tuple>
 
 #include "core/error.hpp"
 #include "core/version.hpp"
@@ -13,33 +13,6 @@
 namespace undex {
 
 namespace {
-
-/// Every particle array under its dataset name: f(name, array, perReal) with perReal true
-/// for the derivatives (nReal entries) and false for the state (real and mirror). One list
-/// for writing and reading, so the two cannot drift apart.
-template <class Ps, class F>
-void forEachParticleArray(Ps& P, F&& f) {
-  constexpr int D = static_cast<int>(std::tuple_size_v<std::remove_cvref_t<decltype(P.x)>>);
-  for (int k = 0; k < D; ++k) f(fmt::format("x{}", k), P.x[k], false);
-  for (int k = 0; k < D; ++k) f(fmt::format("v{}", k), P.v[k], false);
-  f("m", P.m, false);
-  f("rho", P.rho, false);
-  f("e", P.e, false);
-  f("h", P.h, false);
-  f("p", P.p, false);
-  f("c", P.c, false);
-  f("mat", P.mat, false);
-  f("id", P.id, false);
-  f("burn", P.burn, false);
-  f("t_light", P.tLight, false);
-  for (int k = 0; k < D; ++k) f(fmt::format("a{}", k), P.a[k], true);
-  f("drho", P.drho, true);
-  f("de", P.de, true);
-  f("dh", P.dh, true);
-  f("max_mu", P.maxMu, true);
-  f("boundary_power", P.boundaryPower, true);
-  f("fallback", P.fallback, true);
-}
 
 std::string appendedFilesText(const std::vector<std::pair<std::string, std::uint64_t>>& files) {
   std::string s;
@@ -61,8 +34,11 @@ std::vector<std::pair<std::string, std::uint64_t>> parseAppendedFiles(const std:
 
 void checkHeader(const Hdf5File& f) {
   const auto format = f.attribute<std::int64_t>(".", "format");
-  if (format != kCheckpointFormat)
-    throw std::runtime_error(fmt::format("checkpoint format {}, this undex reads format {}", format, kCheckpointFormat));
+  if (format != kCheckpointFormat) {
+    const char* older = " (written by an older undex: continue it with that version, or run the case again)";
+    throw std::runtime_error(fmt::format("checkpoint format {}, this undex reads format {}{}", format,
+                                         kCheckpointFormat, format < kCheckpointFormat ? older : ""));
+  }
   const std::string version = f.stringAttribute(".", "undex_version");
   if (version != kVersion)
     throw std::runtime_error(fmt::format("written by undex {}, this is undex {}; a run continues bit for bit only with "
@@ -126,23 +102,14 @@ void writeCheckpoint(const std::filesystem::path& file, const Checkpoint<D>& c) 
 
     f.createGroup("particles");
     f.setAttribute("particles", "n_real", std::uint64_t{s.particles.nReal});
-    forEachParticleArray(s.particles, [&](const std::string& name, const auto& v, bool) { f.writeArray("particles/" + name, v); });
+    s.particles.forEachField(
+        [&](const FieldInfo& field, const auto& v) { f.writeArray("particles/" + field.key(), v); });
 
     f.createGroup("interface");
     for (int k = 0; k < D; ++k) {
       f.writeArray(fmt::format("interface/x{}", k), s.markerX[k]);
       f.writeArray(fmt::format("interface/v{}", k), s.markerV[k]);
     }
-
-    f.createGroup("envelope");
-    std::vector<double> col(s.envelope.size());
-    auto column = [&](const std::string& name, auto get) {
-      for (std::size_t i = 0; i < s.envelope.size(); ++i) col[i] = get(s.envelope[i]);
-      f.writeArray("envelope/" + name, col);
-    };
-    column("p", [](const auto& pk) { return pk.p; });
-    column("t", [](const auto& pk) { return pk.t; });
-    for (int k = 0; k < D; ++k) column(fmt::format("x{}", k), [k](const auto& pk) { return pk.x[k]; });
 
     const OutputProgress& o = c.output;
     f.createGroup("output");
@@ -194,37 +161,28 @@ Checkpoint<D> readCheckpoint(const std::filesystem::path& file) {
     P.nReal = f.attribute<std::uint64_t>("particles", "n_real");
     std::size_t nState = 0;
     bool first = true;
-    forEachParticleArray(P, [&](const std::string& name, auto& v, bool perReal) {
-      v = f.readArray<typename std::decay_t<decltype(v)>::value_type>("particles/" + name);
+    // Every field of the registry: the state for real and mirror particles, the rest for
+    // the real ones.
+    P.forEachField([&](const FieldInfo& field, auto& v) {
+      v = f.readArray<typename std::decay_t<decltype(v)>::value_type>("particles/" + field.key());
+      const bool perReal = field.role != FieldRole::State;
       if (!perReal && first) nState = v.size(), first = false;
       const std::size_t want = perReal ? P.nReal : nState;
       if (v.size() != want || nState < P.nReal)
-        throw std::runtime_error(fmt::format("particles/{} has {} entries, expected {}", name, v.size(), want));
+        throw std::runtime_error(fmt::format("particles/{} has {} entries, expected {}", field.key(), v.size(), want));
     });
-    std::vector<bool> seen(P.nReal, false);
-    for (std::size_t i = 0; i < P.nReal; ++i) {
-      const auto id = P.id[i];
-      if (id < 0 || static_cast<std::size_t>(id) >= P.nReal || seen[static_cast<std::size_t>(id)])
-        throw std::runtime_error(fmt::format("particles/id: {} at {} is not a permutation of 0..{}", id, i, P.nReal - 1));
-      seen[static_cast<std::size_t>(id)] = true;
-    }
+    std::vector<std::int64_t> ids(P.id.begin(), P.id.begin() + static_cast<std::ptrdiff_t>(P.nReal));
+    std::sort(ids.begin(), ids.end());
+    if (!ids.empty() && ids.front() < 0)
+      throw std::runtime_error(fmt::format("particles/id: a real particle has id {}", ids.front()));
+    if (const auto twice = std::adjacent_find(ids.begin(), ids.end()); twice != ids.end())
+      throw std::runtime_error(fmt::format("particles/id: two real particles have id {}", *twice));
 
     for (int k = 0; k < D; ++k) {
       s.markerX[k] = f.readArray<double>(fmt::format("interface/x{}", k));
       s.markerV[k] = f.readArray<double>(fmt::format("interface/v{}", k));
       if (s.markerX[k].size() != s.markerX[0].size() || s.markerV[k].size() != s.markerX[0].size())
         throw std::runtime_error("interface: the marker arrays differ in length");
-    }
-
-    const std::vector<double> pk = f.readArray<double>("envelope/p"), tk = f.readArray<double>("envelope/t");
-    if (pk.size() != P.nReal || tk.size() != P.nReal)
-      throw std::runtime_error(fmt::format("envelope: {} entries, expected {}", pk.size(), P.nReal));
-    s.envelope.resize(P.nReal);
-    for (std::size_t i = 0; i < P.nReal; ++i) s.envelope[i].p = pk[i], s.envelope[i].t = tk[i];
-    for (int k = 0; k < D; ++k) {
-      const std::vector<double> xk = f.readArray<double>(fmt::format("envelope/x{}", k));
-      if (xk.size() != P.nReal) throw std::runtime_error(fmt::format("envelope/x{}: {} entries", k, xk.size()));
-      for (std::size_t i = 0; i < P.nReal; ++i) s.envelope[i].x[k] = xk[i];
     }
 
     OutputProgress& o = c.output;
