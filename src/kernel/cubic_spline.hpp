@@ -23,14 +23,11 @@ struct CubicSpline {
     return h * h * h;
   }
 
-  /// The dimensionless shape f(q).
-  static constexpr double shape(double q) {
-    if (q < 1.0) return 1.0 - 1.5 * q * q + 0.75 * q * q * q;
-    if (q < 2.0) {
-      const double t = 2.0 - q;
-      return 0.25 * t * t * t;
-    }
-    return 0.0;
+  /// The dimensionless shape f(q). Both pieces are evaluated and one selected, with no
+  /// branch, so that the flat neighbour loops that call it vectorise (for f, not a copy).
+  [[gnu::always_inline]] static constexpr double shape(double q) {
+    const double t = 2.0 - q;
+    return q < 1.0 ? 1.0 - 1.5 * q * q + 0.75 * q * q * q : (q < 2.0 ? 0.25 * t * t * t : 0.0);
   }
   /// df/dq.
   static constexpr double shapeDerivative(double q) {

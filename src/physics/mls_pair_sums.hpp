@@ -66,10 +66,8 @@ struct NeighbourCache {
     double m00 = 0, m01 = 0, m02 = 0, m03 = 0, m11 = 0, m12 = 0, m13 = 0, m22 = 0, m23 = 0, m33 = 0;
 #pragma omp simd reduction(+ : m00, m01, m02, m03, m11, m12, m13, m22, m23, m33)
     for (int c = 0; c < count; ++c) {
-      const double q = std::sqrt(r2[c]) * invH;
-      const double t = 2.0 - q;
-      const double wc = q < 1.0 ? 1.0 - 1.5 * q * q + 0.75 * q * q * q : (q < 2.0 ? 0.25 * t * t * t : 0.0);
-      w[c] = wc;  // CubicSpline<D>::shape(q), written out so the loop vectorises
+      const double wc = CubicSpline<D>::shape(std::sqrt(r2[c]) * invH);
+      w[c] = wc;
       const double s0 = dx[0][c] * invH;
       m00 += wc;
       m01 += wc * s0;

@@ -168,8 +168,9 @@ class ConservativeMlsRhs {
   /// branch-free loop. Same formulas as pairSumsGeneral.
   std::size_t pairSumsCached(Particles<D>& P, const RhsOptions& opt, const ViscosityPairs& visc, std::size_t i,
                              const detail::NeighbourCache<D>& nb) const {
+    using Kernel = CubicSpline<D>;
     constexpr int kCap = detail::NeighbourCache<D>::kCapacity;
-    constexpr int kSupp = 2;  // CubicSpline support in units of h
+    constexpr double kSupp = Kernel::kSupport;
     const int n = nb.count;
     alignas(64) double vj[D][kCap], gr[kRow][kCap], pj[kCap], rhoj[kCap], cj[kCap], hj[kCap], volj[kCap];
     alignas(64) double alpha[kCap], beta[kCap], eta[kCap], mirror[kCap];
@@ -198,11 +199,8 @@ class ConservativeMlsRhs {
       const double r2 = nb.r2[c];
       const double r = std::sqrt(r2);
       const double invHj = 1.0 / hj[c];
-      // w(q) of the cubic spline, 0 beyond q = 2 (CubicSpline<D>::shape written out).
-      const double qi = r * invHi, ti = 2.0 - qi;
-      const double wi = qi < 1.0 ? 1.0 - 1.5 * qi * qi + 0.75 * qi * qi * qi : (qi < kSupp ? 0.25 * ti * ti * ti : 0.0);
-      const double qj = r * invHj, tj = 2.0 - qj;
-      const double wj = qj < 1.0 ? 1.0 - 1.5 * qj * qj + 0.75 * qj * qj * qj : (qj < kSupp ? 0.25 * tj * tj * tj : 0.0);
+      const double qi = r * invHi, qj = r * invHj;
+      const double wi = Kernel::shape(qi), wj = Kernel::shape(qj);  // 0 beyond q = 2
       double s[D], dv[D], gi[D], A[D];
       for (int k = 0; k < D; ++k) {
         s[k] = nb.dx[k][c];
