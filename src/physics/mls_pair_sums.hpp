@@ -142,10 +142,29 @@ inline void fillViscosity(const Particles<D>& P, const ViscosityPairs& visc, int
   }
 }
 
+/// One pair's terms of the paper's Eq. 6 for particle i, from vDotX = dv·dx, dvg = dv·∇φ_j
+/// and vig = v_i·∇φ_j (dx = x_j − x_i, dv = v_j − v_i): the pair stress
+/// f_ij = −(p_i + p_j) + Π_ij (pairStress) and μ_ij, the work ½ f_ij dv·∇φ_j, and
+/// ½ f_ij (2 v_i + dv)·∇φ_j, what j does to m_i(e_i + v_i²/2) when it is a mirror. The one
+/// pair form both sumMlsPairs and the general path (mlsParticleRhs) sum. It takes the dot
+/// products, not the vectors: arrays passed into the simd loop's callee stop it vectorising.
+struct MlsPairTerms {
+  double f, mu, work, boundary;
+};
+[[gnu::always_inline]] inline MlsPairTerms mlsPairTerms(double vDotX, double dvg, double vig, const PairSide& self,
+                                                        const PairSide& other, double r2, double alpha, double beta,
+                                                        double eta) {
+  MlsPairTerms t;
+  t.f = pairStress(self, other, vDotX, r2, alpha, beta, eta, t.mu);
+  t.work = 0.5 * t.f * dvg;
+  t.boundary = 0.5 * t.f * (2.0 * vig + dvg);
+  return t;
+}
+
 /// The pair sums of the common case (MLS gradients, every neighbour cached), as flat
 /// loops: gather the neighbours' fields, then one branch-free loop the compiler can
-/// vectorise (the viscous term is ρ̄ μ (α c̄ + β|μ|) with μ = 0 for receding pairs, so it
-/// needs no test). Same sums as the general path, in the same order per lane.
+/// vectorise (pairStress needs no test: μ = 0 for receding pairs). Same sums as the
+/// general path, in the same order per lane.
 template <int D, class Rows>
 inline void sumMlsPairs(const Particles<D>& P, const ViscosityPairs& visc, std::size_t i,
                         const NeighbourCache<D>& nb, const Rows& G, double invH,
@@ -168,7 +187,7 @@ inline void sumMlsPairs(const Particles<D>& P, const ViscosityPairs& visc, std::
   fillViscosity(P, visc, mi, nb, alpha, beta, eta);
   Vec<D> vi;
   for (int k = 0; k < D; ++k) vi[k] = P.v[k][i];
-  const double pi = P.p[i], rhoi = P.rho[i], ci = P.c[i], hi = P.h[i];
+  const PairSide self{P.p[i], P.rho[i], P.c[i], P.h[i]};
   double gp0 = 0.0, gp1 = 0.0, gp2 = 0.0;  // scalar sums: the vectoriser takes no array reduction
   double sDiv = 0.0, sWork = 0.0, sDvr = 0.0, sBnd = 0.0, sMu = 0.0;
 #pragma omp simd reduction(+ : gp0, gp1, gp2, sDiv, sWork, sDvr, sBnd) reduction(max : sMu)
@@ -192,18 +211,16 @@ inline void sumMlsPairs(const Particles<D>& P, const ViscosityPairs& visc, std::
       dvg += d[k] * gradPhi[k];
       vig += vi[k] * gradPhi[k];
     }
-    const double hBar = 0.5 * (hi + hj[c]);
-    const double mu = hBar * std::min(vDotX, 0.0) / (nb.r2[c] + eta[c] * hBar * hBar);  // 0 when receding
-    const double absMu = std::fabs(mu);
-    const double f = -(pi + pj[c]) + 0.5 * (rhoi + rhoj[c]) * mu * (alpha[c] * 0.5 * (ci + cj[c]) + beta[c] * absMu);
-    gp0 += f * gradPhi[0];
-    if constexpr (D > 1) gp1 += f * gradPhi[D > 1 ? 1 : 0];
-    if constexpr (D > 2) gp2 += f * gradPhi[D > 2 ? 2 : 0];
+    const MlsPairTerms t =
+        mlsPairTerms(vDotX, dvg, vig, self, {pj[c], rhoj[c], cj[c], hj[c]}, nb.r2[c], alpha[c], beta[c], eta[c]);
+    gp0 += t.f * gradPhi[0];
+    if constexpr (D > 1) gp1 += t.f * gradPhi[D > 1 ? 1 : 0];
+    if constexpr (D > 2) gp2 += t.f * gradPhi[D > 2 ? 2 : 0];
     sDiv += dvg;
-    sWork += 0.5 * f * dvg;
+    sWork += t.work;
     sDvr += d[0] * gradPhi[0];
-    sBnd += mirror[c] * (0.5 * f * (2.0 * vig + dvg));
-    sMu = std::max(sMu, absMu);
+    sBnd += mirror[c] * t.boundary;
+    sMu = std::max(sMu, std::fabs(t.mu));
   }
   const double gp[3] = {gp0, gp1, gp2};
   for (int k = 0; k < D; ++k) gradP[k] = gp[k];

@@ -30,17 +30,14 @@ inline double planeVolume(const Particles<D>& P, std::size_t j, int alpha) {
   return P.m[j] / (P.rho[j] * g);
 }
 
-/// The pair term f_ij = −(p_i + p_j) + Π_ij of the paper's Eq. 6, with dx = x_j − x_i,
-/// dv = v_j − v_i; writes μ_ij (0 for receding pairs).
+/// pairStress of particles i and j (f_ij = −(p_i + p_j) + Π_ij, the paper's Eq. 6), read from
+/// P, with dx = x_j − x_i, dv = v_j − v_i; writes μ_ij (0 for receding pairs).
 template <int D>
-inline double pairStress(const Particles<D>& P, const ViscosityPairs& visc, std::size_t i, std::uint32_t j,
-                         const Vec<D>& dx, const Vec<D>& dv, double r2, double& mu) {
+inline double pairStressOf(const Particles<D>& P, const ViscosityPairs& visc, std::size_t i, std::uint32_t j,
+                           const Vec<D>& dx, const Vec<D>& dv, double r2, double& mu) {
   const auto& cf = visc(P.mat[i], P.mat[j]);
-  const double hBar = 0.5 * (P.h[i] + P.h[j]);
-  mu = viscosityMu(dot(dv, dx), r2, hBar, cf.eta);
-  double f = -(P.p[i] + P.p[j]);
-  if (mu != 0.0) f += viscosityPi(mu, 0.5 * (P.rho[i] + P.rho[j]), 0.5 * (P.c[i] + P.c[j]), cf.alpha, cf.beta);
-  return f;
+  return pairStress({P.p[i], P.rho[i], P.c[i], P.h[i]}, {P.p[j], P.rho[j], P.c[j], P.h[j]}, dot(dv, dx), r2,
+                    cf.alpha, cf.beta, cf.eta, mu);
 }
 
 /// dx = x_j − x_i and dv = v_j − v_i.
@@ -57,6 +54,7 @@ inline void pairDeltas(const Particles<D>& P, std::uint32_t j, const Vec<D>& xi,
 
 /// Right-hand side of particle i. Writes drho, a, de, dh, maxMu and fallback for i;
 /// returns the pairs evaluated. Reads only; every write goes to i's own slots.
+/// `generalOnly`: sum the pairs one by one even where the flat loop could (for the tests).
 ///
 /// One gather of the neighbours within 2 h_i into a stack cache, then flat loops over it:
 /// the moment matrix M_i; after one solve, each shape-function gradient
@@ -65,7 +63,7 @@ inline void pairDeltas(const Particles<D>& P, std::uint32_t j, const Vec<D>& xi,
 /// accumulators instead of 7 D + 3 basis vectors.
 template <int D>
 inline std::size_t mlsParticleRhs(Particles<D>& P, const CellList<D>& cells, const RhsOptions& opt,
-                                  const ViscosityPairs& visc, std::size_t i) {
+                                  const ViscosityPairs& visc, std::size_t i, bool generalOnly = false) {
   using Kernel = CubicSpline<D>;
   using Mm = MomentMatrix<D>;
   const Vec<D> xi = P.position(i);
@@ -73,6 +71,7 @@ inline std::size_t mlsParticleRhs(Particles<D>& P, const CellList<D>& cells, con
   const double hi = P.h[i], invH = 1.0 / hi;
   const double radius = Kernel::kSupport * hi, supp2 = radius * radius;
   const double pi = P.p[i], rhoi = P.rho[i];
+  const PairSide self{pi, rhoi, P.c[i], hi};
   const std::size_t nReal = P.nReal;
 
   detail::NeighbourCache<D> nb;
@@ -122,17 +121,19 @@ inline std::size_t mlsParticleRhs(Particles<D>& P, const CellList<D>& cells, con
     }
     Vec<D> dv;
     for (int k = 0; k < D; ++k) dv[k] = P.v[k][j] - vi[k];
-    double mu = 0.0;
-    const double f = detail::pairStress(P, visc, i, j, dx, dv, r2, mu);
-    maxMu = std::max(maxMu, std::fabs(mu));
+    const auto& cf = visc(P.mat[i], P.mat[j]);
     const double dvg = dot(dv, gradPhi);
-    gradP += f * gradPhi;
+    const detail::MlsPairTerms t = detail::mlsPairTerms(dot(dv, dx), dvg, dot(vi, gradPhi), self,
+                                                        {P.p[j], P.rho[j], P.c[j], P.h[j]}, r2, cf.alpha, cf.beta,
+                                                        cf.eta);
+    maxMu = std::max(maxMu, std::fabs(t.mu));
+    gradP += t.f * gradPhi;
     divV += dvg;
-    work += 0.5 * f * dvg;
+    work += t.work;
     dvrdr += dv[0] * gradPhi[0];
-    if (j >= nReal) boundary += 0.5 * f * (2.0 * dot(vi, gradPhi) + dvg);
+    if (j >= nReal) boundary += t.boundary;
   };
-  if (!ill && !nb.overflow) {
+  if (!ill && !nb.overflow && !generalOnly) {
     detail::sumMlsPairs(P, visc, i, nb, G, invH, gradP, divV, work, dvrdr, boundary, maxMu);
   } else {
     forEachNeighbour(accumulate);

@@ -191,7 +191,8 @@ class ConservativeMlsRhs {
     const double* Gi = &rows_[i * kRow];
     double vi[D];
     for (int k = 0; k < D; ++k) vi[k] = P.v[k][i];
-    const double hi = P.h[i], invHi = 1.0 / hi, pi = P.p[i], rhoi = P.rho[i], ci = P.c[i], Vi = volume_[i];
+    const PairSide self{P.p[i], P.rho[i], P.c[i], P.h[i]};
+    const double invHi = 1.0 / self.h, Vi = volume_[i];
     double f0 = 0, f1 = 0, f2 = 0, a0 = 0, a1 = 0, a2 = 0;  // Σ f A, Σ A (scalar sums for the vectoriser)
     double sWork = 0, sDiv = 0, sDvr = 0, sBnd = 0, sMu = 0, sPairs = 0;
 #pragma omp simd reduction(+ : f0, f1, f2, a0, a1, a2, sWork, sDiv, sDvr, sBnd, sPairs) reduction(max : sMu)
@@ -223,12 +224,11 @@ class ConservativeMlsRhs {
         dvg += dv[k] * gi[k];
         viA += vi[k] * A[k];
       }
-      const double hBar = 0.5 * (hi + hj[c]);
-      const double mu = hBar * std::min(vDotX, 0.0) / (r2 + eta[c] * hBar * hBar);  // 0 when receding
+      double mu;
+      const double f = pairStress(self, {pj[c], rhoj[c], cj[c], hj[c]}, vDotX, r2, alpha[c], beta[c], eta[c], mu);
       const double absMu = std::fabs(mu);
       // Pairs beyond both supports have A = 0; they still count nothing below.
       const double inside = (qi < kSupp || qj < kSupp) && r2 > 0.0 ? 1.0 : 0.0;
-      const double f = -(pi + pj[c]) + 0.5 * (rhoi + rhoj[c]) * mu * (alpha[c] * 0.5 * (ci + cj[c]) + beta[c] * absMu);
       f0 += f * A[0];
       a0 += A[0];
       if constexpr (D > 1) {
@@ -324,7 +324,7 @@ class ConservativeMlsRhs {
       const Vec<D> gj = shapeGradient(P, j, i, -1.0 * s, r);
       const Vec<D> A = 0.5 * (Vi * gi - volume_[j] * gj);
       double mu = 0.0;
-      const double f = detail::pairStress(P, visc, i, j, s, dv, r2, mu);
+      const double f = detail::pairStressOf(P, visc, i, j, s, dv, r2, mu);
       maxMu = std::max(maxMu, std::fabs(mu));
       const double dvA = dot(dv, A);
       force += f * A;

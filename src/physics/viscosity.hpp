@@ -1,6 +1,7 @@
 // Monaghan-type artificial viscosity (paper Eq. 7).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <vector>
@@ -34,16 +35,32 @@ class ViscosityPairs {
   std::vector<Coefficients> pairs_;
 };
 
-/// μ_ij = h̄ v_ij·x_ij / (|x_ij|² + η h̄²) for approaching pairs (v_ij·x_ij < 0), else 0.
-/// v_ij·x_ij may be formed as (v_j − v_i)·(x_j − x_i): the sign is the same.
-inline double viscosityMu(double vDotX, double r2, double hBar, double eta) {
-  return vDotX < 0.0 ? hBar * vDotX / (r2 + eta * hBar * hBar) : 0.0;
+/// μ_ij = h̄ min(v_ij·x_ij, 0) / (|x_ij|² + η h̄²): 0 for receding pairs (paper Eq. 7;
+/// Monaghan 1992, ARA&A 30, Eq. 4.2). Branch-free, so the flat neighbour loops that call it
+/// vectorise. v_ij·x_ij may be formed as (v_j − v_i)·(x_j − x_i): the sign is the same.
+[[gnu::always_inline]] inline double viscosityMu(double vDotX, double r2, double hBar, double eta) {
+  return hBar * std::min(vDotX, 0.0) / (r2 + eta * hBar * hBar);
 }
 
 /// Π_ij = ρ̄ μ (α c̄ + β |μ|), a (negative) pressure-like term: it enters the paper's Eq. 6
-/// as −(p_i + p_j) + Π_ij.
-inline double viscosityPi(double mu, double rhoBar, double cBar, double alpha, double beta) {
+/// as −(p_i + p_j) + Π_ij (paper Eq. 7).
+[[gnu::always_inline]] inline double viscosityPi(double mu, double rhoBar, double cBar, double alpha, double beta) {
   return rhoBar * mu * (alpha * cBar + beta * std::fabs(mu));
+}
+
+/// What the pair stress needs of one particle of the pair.
+struct PairSide {
+  double p, rho, c, h;
+};
+
+/// The pair stress of the paper's Eq. 6, f_ij = −(p_i + p_j) + Π_ij, with Π_ij of Eq. 7 at
+/// the pair means h̄, ρ̄, c̄; writes μ_ij (0 for receding pairs). vDotX as for viscosityMu.
+/// The one form both MLS formulations' cached (vectorised) and general loops call.
+[[gnu::always_inline]] inline double pairStress(const PairSide& a, const PairSide& b, double vDotX, double r2,
+                                                double alpha, double beta, double eta, double& mu) {
+  const double hBar = 0.5 * (a.h + b.h);
+  mu = viscosityMu(vDotX, r2, hBar, eta);
+  return -(a.p + b.p) + viscosityPi(mu, 0.5 * (a.rho + b.rho), 0.5 * (a.c + b.c), alpha, beta);
 }
 
 }  // namespace undex

@@ -1,6 +1,7 @@
 // The conservative MLS form: pair forces obey Newton's third law and their work is what
 // the internal energies gain, on a disordered set of particles with unequal h; it
-// reduces to the paper's form where the MLS gradients are antisymmetric.
+// reduces to the paper's form where the MLS gradients are antisymmetric. Both forms' flat
+// cached loops agree with their general per-pair paths.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -274,6 +275,32 @@ TEST(ConservativeMls, CachedAndGeneralPathsAgree) {
     EXPECT_NEAR(P.a[1][i], Q.a[1][i], 1e-11 * aScale) << i;
     EXPECT_NEAR(P.de[i], Q.de[i], 1e-11 * std::fabs(Q.de[i]) + 1e-6) << i;
     EXPECT_NEAR(P.drho[i], Q.drho[i], 1e-11 * std::fabs(Q.drho[i]) + 1e-6) << i;
+    EXPECT_EQ(P.maxMu[i], Q.maxMu[i]) << i;
+  }
+}
+
+TEST(PaperMls, CachedAndGeneralPathsAgree) {
+  // The paper's form (rhs_mls.hpp): sumMlsPairs' flat loop and the general per-pair path sum
+  // the same mlsPairTerms. Axisymmetric, two materials, approaching pairs: every term acts.
+  auto P = disorderedGas(16, 1, 0.3, 0.5);
+  auto Q = P;
+  const RhsOptions opt = twoMaterials(1);
+  const ViscosityPairs visc(opt.viscosity);
+  const auto cellsP = binned(P), cellsQ = binned(Q);
+  std::size_t fallbacks = 0;
+  for (std::size_t i = 0; i < P.nReal; ++i) {
+    mlsParticleRhs(P, cellsP, opt, visc, i);
+    mlsParticleRhs(Q, cellsQ, opt, visc, i, /*generalOnly=*/true);
+    fallbacks += P.fallback[i];
+  }
+  EXPECT_LT(fallbacks, P.nReal / 4);  // most particles take the flat loop
+  for (std::size_t i = 0; i < P.nReal; ++i) {
+    const double aScale = std::hypot(Q.a[0][i], Q.a[1][i]) + 1e-3 * Q.p[i] / (Q.rho[i] * kDx);
+    EXPECT_NEAR(P.a[0][i], Q.a[0][i], 1e-11 * aScale) << i;  // summed in another order
+    EXPECT_NEAR(P.a[1][i], Q.a[1][i], 1e-11 * aScale) << i;
+    EXPECT_NEAR(P.de[i], Q.de[i], 1e-11 * std::fabs(Q.de[i]) + 1e-6) << i;
+    EXPECT_NEAR(P.drho[i], Q.drho[i], 1e-11 * std::fabs(Q.drho[i]) + 1e-6) << i;
+    EXPECT_NEAR(P.boundaryPower[i], Q.boundaryPower[i], 1e-11 * std::fabs(Q.boundaryPower[i]) + 1e-6) << i;
     EXPECT_EQ(P.maxMu[i], Q.maxMu[i]) << i;
   }
 }
