@@ -18,13 +18,26 @@ struct TimeStepLimits {
   double accelFactor = 0.25;  ///< dt ≤ accelFactor √(h/|a|)
 };
 
+/// Which term of particleStep's rule sets a particle's step.
+enum class StepLimit {
+  signal,        ///< C h / (c + |v| + 1.2(α c + β max|μ|)), the CFL condition on the signal speed
+  acceleration,  ///< accelFactor √(h/|a|)
+  burn,          ///< h / D while the particle burns
+};
+
+/// A particle's stable step and the term of the rule that set it.
+struct ParticleStep {
+  double dt;
+  StepLimit limit;
+};
+
 /// The stable step of particle i on its own:
 ///   dt_i = min( C h_i / (c_i + |v_i| + 1.2(α_i c_i + β_i max_j|μ_ij|)), accelFactor √(h_i/|a_i|) )
 /// (DESIGN §2; Monaghan 1992 §10.3), and dt_i ≤ h_i / D while it burns (F < 1); `burnSpeed`
-/// holds D per material, 0 for inert ones.
+/// holds D per material, 0 for inert ones. A later term sets the step only if it is shorter.
 template <int D>
-inline double particleTimeStep(const Particles<D>& P, const ViscosityTable& visc, const TimeStepLimits& lim,
-                               const std::vector<double>& burnSpeed, std::size_t i) {
+inline ParticleStep particleStep(const Particles<D>& P, const ViscosityTable& visc, const TimeStepLimits& lim,
+                                 const std::vector<double>& burnSpeed, std::size_t i) {
   const int m = P.mat[i];
   double v2 = 0.0, a2 = 0.0;
   for (int k = 0; k < D; ++k) {
@@ -33,10 +46,33 @@ inline double particleTimeStep(const Particles<D>& P, const ViscosityTable& visc
   }
   const double ci = P.c[i];
   const double signal = ci + std::sqrt(v2) + 1.2 * (visc.alpha[m] * ci + visc.beta[m] * P.maxMu[i]);
-  double dti = lim.cfl * P.h[i] / signal;
-  if (a2 > 0.0) dti = std::min(dti, lim.accelFactor * std::sqrt(P.h[i] / std::sqrt(a2)));
-  if (!burnSpeed.empty() && P.burn[i] < 1.0 && burnSpeed[m] > 0.0) dti = std::min(dti, P.h[i] / burnSpeed[m]);
-  return dti;
+  ParticleStep s{lim.cfl * P.h[i] / signal, StepLimit::signal};
+  if (a2 > 0.0) {
+    const double dtAccel = lim.accelFactor * std::sqrt(P.h[i] / std::sqrt(a2));
+    if (dtAccel < s.dt) s = {dtAccel, StepLimit::acceleration};
+  }
+  if (!burnSpeed.empty() && P.burn[i] < 1.0 && burnSpeed[m] > 0.0) {
+    const double dtBurn = P.h[i] / burnSpeed[m];
+    if (dtBurn < s.dt) s = {dtBurn, StepLimit::burn};
+  }
+  return s;
+}
+
+/// dt_i of particleStep (the one rule), without the term that set it.
+template <int D>
+inline double particleTimeStep(const Particles<D>& P, const ViscosityTable& visc, const TimeStepLimits& lim,
+                               const std::vector<double>& burnSpeed, std::size_t i) {
+  return particleStep(P, visc, lim, burnSpeed, i).dt;
+}
+
+/// The name of a StepLimit's term, for messages.
+inline const char* describe(StepLimit limit) {
+  switch (limit) {
+    case StepLimit::signal: return "the signal speed (C h / (c + |v| + 1.2(α c + β max|μ|)))";
+    case StepLimit::acceleration: return "the acceleration (accel_factor √(h/|a|))";
+    case StepLimit::burn: return "the burn (h / D while it burns)";
+  }
+  return "?";
 }
 
 /// The global step dt = min_i dt_i (particleTimeStep). A min-reduction: the result does

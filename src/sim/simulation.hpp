@@ -243,24 +243,28 @@ class Simulation {
   static constexpr long kSortInterval = 16;  ///< steps between re-sorts by cell
   static constexpr double kCellPerH = 1.4;   ///< cell side / mean h
 
-  /// "it is set by particle N (material 'M') at (x): h, c, |a|, rho, p", for the diagnostics.
+  /// "it is set by particle N (material 'M') at (x), whose own step dt_i = … s is set by
+  /// <term of particleStep>: h, c, |v|, |a|, max|μ|, rho, p", for the diagnostics.
   std::string describeStepLimiter() const {
     std::size_t worst = 0;
-    double worstDt = INFINITY;
+    ParticleStep worstStep{INFINITY, StepLimit::signal};
     for (std::size_t i = 0; i < P_.nReal; ++i) {
-      double a2 = 0.0;
-      for (int k = 0; k < D; ++k) a2 += P_.a[k][i] * P_.a[k][i];
-      const double dti = std::min(P_.h[i] / (P_.c[i] + 1e-300), a2 > 0 ? std::sqrt(P_.h[i] / std::sqrt(a2)) : INFINITY);
-      if (!(dti >= worstDt)) worstDt = dti, worst = i;
+      const ParticleStep s = particleStep(P_, opt_.viscosity, limits_, burnSpeed_, i);
+      if (!(s.dt >= worstStep.dt)) worstStep = s, worst = i;  // a NaN step is the worst
     }
     std::string pos;
     for (int k = 0; k < D; ++k) pos += fmt::format("{}{:.6g}", k ? ", " : "", P_.x[k][worst]);
-    double a2 = 0.0;
-    for (int k = 0; k < D; ++k) a2 += P_.a[k][worst] * P_.a[k][worst];
-    return fmt::format("it is set by particle {} (material '{}') at ({}): h = {:.3g} m, c = {:.4g} m/s, "
-                       "|a| = {:.3g} m/s², rho = {:.4g}, p = {:.4g}",
-                       P_.id[worst], case_.materials[static_cast<std::size_t>(P_.mat[worst])].name, pos, P_.h[worst],
-                       P_.c[worst], std::sqrt(a2), P_.rho[worst], P_.p[worst]);
+    double v2 = 0.0, a2 = 0.0;
+    for (int k = 0; k < D; ++k) {
+      v2 += P_.v[k][worst] * P_.v[k][worst];
+      a2 += P_.a[k][worst] * P_.a[k][worst];
+    }
+    return fmt::format("it is set by particle {} (material '{}') at ({}), whose own step {:.3e} s is set by {}: "
+                       "h = {:.3g} m, c = {:.4g} m/s, |v| = {:.4g} m/s, |a| = {:.3g} m/s², max|mu| = {:.3g} m/s, "
+                       "rho = {:.4g}, p = {:.4g}",
+                       P_.id[worst], case_.materials[static_cast<std::size_t>(P_.mat[worst])].name, pos, worstStep.dt,
+                       describe(worstStep.limit), P_.h[worst], P_.c[worst], std::sqrt(v2), std::sqrt(a2),
+                       P_.maxMu[worst], P_.rho[worst], P_.p[worst]);
   }
 
   /// p and c of the real particles from their EOS; a burning explosive has p = F p_JWL
