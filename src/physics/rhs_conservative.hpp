@@ -72,7 +72,9 @@ inline std::size_t conservativeParticleRhs(Particles<D>& P, const CellList<D>& c
     const int mj = P.mat[j];
     const double rhoj = P.rho[j];
     const double wj = radialWeight(P.x[0][j]);
-    const double mu = viscosityMu(dot(vij, xij), r2, hBar, 0.5 * (visc.eta[mi] + visc.eta[mj]));
+    // Receding pairs skip viscosityMu's division: this scalar loop does not vectorise.
+    const double vDotX = dot(vij, xij);
+    const double mu = vDotX < 0.0 ? viscosityMu(vDotX, r2, hBar, 0.5 * (visc.eta[mi] + visc.eta[mj])) : 0.0;
     double q = 0.0;
     if (mu != 0.0) {
       const double rhoBar = 0.5 * (rhoi + rhoj);
