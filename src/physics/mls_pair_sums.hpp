@@ -142,28 +142,29 @@ inline void fillViscosity(const Particles<D>& P, const ViscosityPairs& visc, int
   }
 }
 
-/// One pair's terms of the paper's Eq. 6 for particle i, from vDotX = dv·dx, dvg = dv·∇φ_j
-/// and vig = v_i·∇φ_j (dx = x_j − x_i, dv = v_j − v_i): the pair stress
-/// f_ij = −(p_i + p_j) + Π_ij (pairStress) and μ_ij, the work ½ f_ij dv·∇φ_j, and
-/// ½ f_ij (2 v_i + dv)·∇φ_j, what j does to m_i(e_i + v_i²/2) when it is a mirror. The one
-/// pair form both sumMlsPairs and the general path (mlsParticleRhs) sum. It takes the dot
+/// One pair's terms of the paper's Eq. 6 for particle i, where g is the pair's gradient
+/// operator (∇φ_j in the paper's form, A_ij in the conservative one), from vDotX = dv·dx,
+/// dvG = dv·g and viG = v_i·g (dx = x_j − x_i, dv = v_j − v_i): the pair stress
+/// f_ij = −(p_i + p_j) + Π_ij (pairStress) and μ_ij, the work ½ f_ij dv·g, and
+/// ½ f_ij (2 v_i + dv)·g, what j does to m_i(e_i + v_i²/2) when it is a mirror. The one pair
+/// form that both MLS formulations' flat loops and general paths sum. It takes the dot
 /// products, not the vectors: arrays passed into the simd loop's callee stop it vectorising.
-struct MlsPairTerms {
+struct PairTerms {
   double f, mu, work, boundary;
 };
-[[gnu::always_inline]] inline MlsPairTerms mlsPairTerms(double vDotX, double dvg, double vig, const PairSide& self,
-                                                        const PairSide& other, double r2, double alpha, double beta,
-                                                        double eta) {
-  MlsPairTerms t;
+[[gnu::always_inline]] inline PairTerms pairTerms(double vDotX, double dvG, double viG, const PairSide& self,
+                                                  const PairSide& other, double r2, double alpha, double beta,
+                                                  double eta) {
+  PairTerms t;
   t.f = pairStress(self, other, vDotX, r2, alpha, beta, eta, t.mu);
-  t.work = 0.5 * t.f * dvg;
-  t.boundary = 0.5 * t.f * (2.0 * vig + dvg);
+  t.work = 0.5 * t.f * dvG;
+  t.boundary = 0.5 * t.f * (2.0 * viG + dvG);
   return t;
 }
 
 /// The pair sums of the common case (MLS gradients, every neighbour cached), as flat
 /// loops: gather the neighbours' fields, then one branch-free loop the compiler can
-/// vectorise (pairStress needs no test: μ = 0 for receding pairs). Same sums as the
+/// vectorise (pairTerms needs no test: μ = 0 for receding pairs). Same sums as the
 /// general path, in the same order per lane.
 template <int D, class Rows>
 inline void sumMlsPairs(const Particles<D>& P, const ViscosityPairs& visc, std::size_t i,
@@ -211,8 +212,8 @@ inline void sumMlsPairs(const Particles<D>& P, const ViscosityPairs& visc, std::
       dvg += d[k] * gradPhi[k];
       vig += vi[k] * gradPhi[k];
     }
-    const MlsPairTerms t =
-        mlsPairTerms(vDotX, dvg, vig, self, {pj[c], rhoj[c], cj[c], hj[c]}, nb.r2[c], alpha[c], beta[c], eta[c]);
+    const PairTerms t =
+        pairTerms(vDotX, dvg, vig, self, {pj[c], rhoj[c], cj[c], hj[c]}, nb.r2[c], alpha[c], beta[c], eta[c]);
     gp0 += t.f * gradPhi[0];
     if constexpr (D > 1) gp1 += t.f * gradPhi[D > 1 ? 1 : 0];
     if constexpr (D > 2) gp2 += t.f * gradPhi[D > 2 ? 2 : 0];

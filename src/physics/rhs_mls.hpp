@@ -30,14 +30,13 @@ inline double planeVolume(const Particles<D>& P, std::size_t j, int alpha) {
   return P.m[j] / (P.rho[j] * g);
 }
 
-/// pairStress of particles i and j (f_ij = −(p_i + p_j) + Π_ij, the paper's Eq. 6), read from
-/// P, with dx = x_j − x_i, dv = v_j − v_i; writes μ_ij (0 for receding pairs).
+/// pairTerms of particles i and j, their fields read from P (the general paths).
 template <int D>
-inline double pairStressOf(const Particles<D>& P, const ViscosityPairs& visc, std::size_t i, std::uint32_t j,
-                           const Vec<D>& dx, const Vec<D>& dv, double r2, double& mu) {
+inline PairTerms pairTermsOf(const Particles<D>& P, const ViscosityPairs& visc, std::size_t i, std::uint32_t j,
+                             double vDotX, double dvG, double viG, double r2) {
   const auto& cf = visc(P.mat[i], P.mat[j]);
-  return pairStress({P.p[i], P.rho[i], P.c[i], P.h[i]}, {P.p[j], P.rho[j], P.c[j], P.h[j]}, dot(dv, dx), r2,
-                    cf.alpha, cf.beta, cf.eta, mu);
+  return pairTerms(vDotX, dvG, viG, {P.p[i], P.rho[i], P.c[i], P.h[i]}, {P.p[j], P.rho[j], P.c[j], P.h[j]}, r2,
+                   cf.alpha, cf.beta, cf.eta);
 }
 
 /// dx = x_j − x_i and dv = v_j − v_i.
@@ -71,7 +70,6 @@ inline std::size_t mlsParticleRhs(Particles<D>& P, const CellList<D>& cells, con
   const double hi = P.h[i], invH = 1.0 / hi;
   const double radius = Kernel::kSupport * hi, supp2 = radius * radius;
   const double pi = P.p[i], rhoi = P.rho[i];
-  const PairSide self{pi, rhoi, P.c[i], hi};
   const std::size_t nReal = P.nReal;
 
   detail::NeighbourCache<D> nb;
@@ -121,11 +119,8 @@ inline std::size_t mlsParticleRhs(Particles<D>& P, const CellList<D>& cells, con
     }
     Vec<D> dv;
     for (int k = 0; k < D; ++k) dv[k] = P.v[k][j] - vi[k];
-    const auto& cf = visc(P.mat[i], P.mat[j]);
     const double dvg = dot(dv, gradPhi);
-    const detail::MlsPairTerms t = detail::mlsPairTerms(dot(dv, dx), dvg, dot(vi, gradPhi), self,
-                                                        {P.p[j], P.rho[j], P.c[j], P.h[j]}, r2, cf.alpha, cf.beta,
-                                                        cf.eta);
+    const detail::PairTerms t = detail::pairTermsOf(P, visc, i, j, dot(dv, dx), dvg, dot(vi, gradPhi), r2);
     maxMu = std::max(maxMu, std::fabs(t.mu));
     gradP += t.f * gradPhi;
     divV += dvg;

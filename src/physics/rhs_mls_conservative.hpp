@@ -165,7 +165,7 @@ class ConservativeMlsRhs {
 
   /// The pair sums over the cached candidates of i (which include i itself, whose
   /// A_ii = 0 adds nothing): gather the neighbours' fields and gradient rows, then one
-  /// branch-free loop. Same formulas as pairSumsGeneral.
+  /// branch-free loop. Same formulas as pairSumsGeneral (pairTerms).
   std::size_t pairSumsCached(Particles<D>& P, const RhsOptions& opt, const ViscosityPairs& visc, std::size_t i,
                              const detail::NeighbourCache<D>& nb) const {
     using Kernel = CubicSpline<D>;
@@ -224,9 +224,9 @@ class ConservativeMlsRhs {
         dvg += dv[k] * gi[k];
         viA += vi[k] * A[k];
       }
-      double mu;
-      const double f = pairStress(self, {pj[c], rhoj[c], cj[c], hj[c]}, vDotX, r2, alpha[c], beta[c], eta[c], mu);
-      const double absMu = std::fabs(mu);
+      const detail::PairTerms t =
+          detail::pairTerms(vDotX, dvA, viA, self, {pj[c], rhoj[c], cj[c], hj[c]}, r2, alpha[c], beta[c], eta[c]);
+      const double f = t.f, absMu = std::fabs(t.mu);
       // Pairs beyond both supports have A = 0; they still count nothing below.
       const double inside = (qi < kSupp || qj < kSupp) && r2 > 0.0 ? 1.0 : 0.0;
       f0 += f * A[0];
@@ -239,10 +239,10 @@ class ConservativeMlsRhs {
         f2 += f * A[D > 2 ? 2 : 0];
         a2 += A[D > 2 ? 2 : 0];
       }
-      sWork += 0.5 * f * dvA;
+      sWork += t.work;
       sDiv += dvg;
       sDvr += dv[0] * gi[0];
-      sBnd += mirror[c] * (0.5 * f * (2.0 * viA + dvA));
+      sBnd += mirror[c] * t.boundary;
       sMu = std::max(sMu, inside * absMu);
       sPairs += inside;
     }
@@ -323,16 +323,15 @@ class ConservativeMlsRhs {
       const Vec<D> gi = shapeGradient(P, i, j, s, r);
       const Vec<D> gj = shapeGradient(P, j, i, -1.0 * s, r);
       const Vec<D> A = 0.5 * (Vi * gi - volume_[j] * gj);
-      double mu = 0.0;
-      const double f = detail::pairStressOf(P, visc, i, j, s, dv, r2, mu);
-      maxMu = std::max(maxMu, std::fabs(mu));
       const double dvA = dot(dv, A);
-      force += f * A;
+      const detail::PairTerms t = detail::pairTermsOf(P, visc, i, j, dot(dv, s), dvA, dot(vi, A), r2);
+      maxMu = std::max(maxMu, std::fabs(t.mu));
+      force += t.f * A;
       sumA += A;
-      work += 0.5 * f * dvA;
+      work += t.work;
       divV += dot(dv, gi);
       dvrdr += dv[0] * gi[0];
-      if (j >= nReal) boundary += 0.5 * f * (2.0 * dot(vi, A) + dvA);
+      if (j >= nReal) boundary += t.boundary;
     });
     return finish(P, opt, i, force, sumA, work, divV, dvrdr, boundary, maxMu, pairs,
                   [&] { return samplingQualityAt(P, cells, i, kSamplingScale / hi); });

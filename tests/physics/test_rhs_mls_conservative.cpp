@@ -281,7 +281,7 @@ TEST(ConservativeMls, CachedAndGeneralPathsAgree) {
 
 TEST(PaperMls, CachedAndGeneralPathsAgree) {
   // The paper's form (rhs_mls.hpp): sumMlsPairs' flat loop and the general per-pair path sum
-  // the same mlsPairTerms. Axisymmetric, two materials, approaching pairs: every term acts.
+  // the same pairTerms. Axisymmetric, two materials, approaching pairs: every term acts.
   auto P = disorderedGas(16, 1, 0.3, 0.5);
   auto Q = P;
   const RhsOptions opt = twoMaterials(1);
