@@ -66,10 +66,8 @@ struct NeighbourCache {
     double m00 = 0, m01 = 0, m02 = 0, m03 = 0, m11 = 0, m12 = 0, m13 = 0, m22 = 0, m23 = 0, m33 = 0;
 #pragma omp simd reduction(+ : m00, m01, m02, m03, m11, m12, m13, m22, m23, m33)
     for (int c = 0; c < count; ++c) {
-      const double q = std::sqrt(r2[c]) * invH;
-      const double t = 2.0 - q;
-      const double wc = q < 1.0 ? 1.0 - 1.5 * q * q + 0.75 * q * q * q : (q < 2.0 ? 0.25 * t * t * t : 0.0);
-      w[c] = wc;  // CubicSpline<D>::shape(q), written out so the loop vectorises
+      const double wc = CubicSpline<D>::shape(std::sqrt(r2[c]) * invH);
+      w[c] = wc;
       const double s0 = dx[0][c] * invH;
       m00 += wc;
       m01 += wc * s0;
@@ -144,10 +142,30 @@ inline void fillViscosity(const Particles<D>& P, const ViscosityPairs& visc, int
   }
 }
 
+/// One pair's terms of the paper's Eq. 6 for particle i, where g is the pair's gradient
+/// operator (∇φ_j in the paper's form, A_ij in the conservative one), from vDotX = dv·dx,
+/// dvG = dv·g and viG = v_i·g (dx = x_j − x_i, dv = v_j − v_i): the pair stress
+/// f_ij = −(p_i + p_j) + Π_ij (pairStress) and μ_ij, the work ½ f_ij dv·g, and
+/// ½ f_ij (2 v_i + dv)·g, what j does to m_i(e_i + v_i²/2) when it is a mirror. The one pair
+/// form that both MLS formulations' flat loops and general paths sum. It takes the dot
+/// products, not the vectors: arrays passed into the simd loop's callee stop it vectorising.
+struct PairTerms {
+  double f, mu, work, boundary;
+};
+[[gnu::always_inline]] inline PairTerms pairTerms(double vDotX, double dvG, double viG, const PairSide& self,
+                                                  const PairSide& other, double r2, double alpha, double beta,
+                                                  double eta) {
+  PairTerms t;
+  t.f = pairStress(self, other, vDotX, r2, alpha, beta, eta, t.mu);
+  t.work = 0.5 * t.f * dvG;
+  t.boundary = 0.5 * t.f * (2.0 * viG + dvG);
+  return t;
+}
+
 /// The pair sums of the common case (MLS gradients, every neighbour cached), as flat
 /// loops: gather the neighbours' fields, then one branch-free loop the compiler can
-/// vectorise (the viscous term is ρ̄ μ (α c̄ + β|μ|) with μ = 0 for receding pairs, so it
-/// needs no test). Same sums as the general path, in the same order per lane.
+/// vectorise (pairTerms needs no test: μ = 0 for receding pairs). Same sums as the
+/// general path, in the same order per lane.
 template <int D, class Rows>
 inline void sumMlsPairs(const Particles<D>& P, const ViscosityPairs& visc, std::size_t i,
                         const NeighbourCache<D>& nb, const Rows& G, double invH,
@@ -170,7 +188,7 @@ inline void sumMlsPairs(const Particles<D>& P, const ViscosityPairs& visc, std::
   fillViscosity(P, visc, mi, nb, alpha, beta, eta);
   Vec<D> vi;
   for (int k = 0; k < D; ++k) vi[k] = P.v[k][i];
-  const double pi = P.p[i], rhoi = P.rho[i], ci = P.c[i], hi = P.h[i];
+  const PairSide self{P.p[i], P.rho[i], P.c[i], P.h[i]};
   double gp0 = 0.0, gp1 = 0.0, gp2 = 0.0;  // scalar sums: the vectoriser takes no array reduction
   double sDiv = 0.0, sWork = 0.0, sDvr = 0.0, sBnd = 0.0, sMu = 0.0;
 #pragma omp simd reduction(+ : gp0, gp1, gp2, sDiv, sWork, sDvr, sBnd) reduction(max : sMu)
@@ -194,18 +212,16 @@ inline void sumMlsPairs(const Particles<D>& P, const ViscosityPairs& visc, std::
       dvg += d[k] * gradPhi[k];
       vig += vi[k] * gradPhi[k];
     }
-    const double hBar = 0.5 * (hi + hj[c]);
-    const double mu = hBar * std::min(vDotX, 0.0) / (nb.r2[c] + eta[c] * hBar * hBar);  // 0 when receding
-    const double absMu = std::fabs(mu);
-    const double f = -(pi + pj[c]) + 0.5 * (rhoi + rhoj[c]) * mu * (alpha[c] * 0.5 * (ci + cj[c]) + beta[c] * absMu);
-    gp0 += f * gradPhi[0];
-    if constexpr (D > 1) gp1 += f * gradPhi[D > 1 ? 1 : 0];
-    if constexpr (D > 2) gp2 += f * gradPhi[D > 2 ? 2 : 0];
+    const PairTerms t =
+        pairTerms(vDotX, dvg, vig, self, {pj[c], rhoj[c], cj[c], hj[c]}, nb.r2[c], alpha[c], beta[c], eta[c]);
+    gp0 += t.f * gradPhi[0];
+    if constexpr (D > 1) gp1 += t.f * gradPhi[D > 1 ? 1 : 0];
+    if constexpr (D > 2) gp2 += t.f * gradPhi[D > 2 ? 2 : 0];
     sDiv += dvg;
-    sWork += 0.5 * f * dvg;
+    sWork += t.work;
     sDvr += d[0] * gradPhi[0];
-    sBnd += mirror[c] * (0.5 * f * (2.0 * vig + dvg));
-    sMu = std::max(sMu, absMu);
+    sBnd += mirror[c] * t.boundary;
+    sMu = std::max(sMu, std::fabs(t.mu));
   }
   const double gp[3] = {gp0, gp1, gp2};
   for (int k = 0; k < D; ++k) gradP[k] = gp[k];

@@ -189,11 +189,12 @@ class ConservativeMlsRhs {
 
   /// The pair sums over the cached candidates of i (which include i itself, whose
   /// A_ii = 0 adds nothing): gather the neighbours' fields and gradient rows, then one
-  /// branch-free loop. Same formulas as pairSumsGeneral.
+  /// branch-free loop. Same formulas as pairSumsGeneral (pairTerms).
   std::size_t pairSumsCached(Particles<D>& P, const RhsOptions& opt, const ViscosityPairs& visc, std::size_t i,
                              const detail::NeighbourCache<D>& nb) const {
+    using Kernel = CubicSpline<D>;
     constexpr int kCap = detail::NeighbourCache<D>::kCapacity;
-    constexpr int kSupp = 2;  // CubicSpline support in units of h
+    constexpr double kSupp = Kernel::kSupport;
     const int n = nb.count;
     alignas(64) double vj[D][kCap], gr[kRow][kCap], pj[kCap], rhoj[kCap], cj[kCap], hj[kCap], volj[kCap];
     alignas(64) double alpha[kCap], beta[kCap], eta[kCap], mirror[kCap];
@@ -214,7 +215,8 @@ class ConservativeMlsRhs {
     const double* Gi = &rows_[i * kRow];
     double vi[D];
     for (int k = 0; k < D; ++k) vi[k] = P.v[k][i];
-    const double hi = P.h[i], invHi = 1.0 / hi, pi = P.p[i], rhoi = P.rho[i], ci = P.c[i], Vi = volume_[i];
+    const PairSide self{P.p[i], P.rho[i], P.c[i], P.h[i]};
+    const double invHi = 1.0 / self.h, Vi = volume_[i];
     double f0 = 0, f1 = 0, f2 = 0, a0 = 0, a1 = 0, a2 = 0;  // Σ f A, Σ A (scalar sums for the vectoriser)
     double sWork = 0, sDiv = 0, sDvr = 0, sBnd = 0, sMu = 0, sPairs = 0;
 #pragma omp simd reduction(+ : f0, f1, f2, a0, a1, a2, sWork, sDiv, sDvr, sBnd, sPairs) reduction(max : sMu)
@@ -222,11 +224,8 @@ class ConservativeMlsRhs {
       const double r2 = nb.r2[c];
       const double r = std::sqrt(r2);
       const double invHj = 1.0 / hj[c];
-      // w(q) of the cubic spline, 0 beyond q = 2 (CubicSpline<D>::shape written out).
-      const double qi = r * invHi, ti = 2.0 - qi;
-      const double wi = qi < 1.0 ? 1.0 - 1.5 * qi * qi + 0.75 * qi * qi * qi : (qi < kSupp ? 0.25 * ti * ti * ti : 0.0);
-      const double qj = r * invHj, tj = 2.0 - qj;
-      const double wj = qj < 1.0 ? 1.0 - 1.5 * qj * qj + 0.75 * qj * qj * qj : (qj < kSupp ? 0.25 * tj * tj * tj : 0.0);
+      const double qi = r * invHi, qj = r * invHj;
+      const double wi = Kernel::shape(qi), wj = Kernel::shape(qj);  // 0 beyond q = 2
       double s[D], dv[D], gi[D], A[D];
       for (int k = 0; k < D; ++k) {
         s[k] = nb.dx[k][c];
@@ -249,12 +248,11 @@ class ConservativeMlsRhs {
         dvg += dv[k] * gi[k];
         viA += vi[k] * A[k];
       }
-      const double hBar = 0.5 * (hi + hj[c]);
-      const double mu = hBar * std::min(vDotX, 0.0) / (r2 + eta[c] * hBar * hBar);  // 0 when receding
-      const double absMu = std::fabs(mu);
+      const detail::PairTerms t =
+          detail::pairTerms(vDotX, dvA, viA, self, {pj[c], rhoj[c], cj[c], hj[c]}, r2, alpha[c], beta[c], eta[c]);
+      const double f = t.f, absMu = std::fabs(t.mu);
       // Pairs beyond both supports have A = 0; they still count nothing below.
       const double inside = (qi < kSupp || qj < kSupp) && r2 > 0.0 ? 1.0 : 0.0;
-      const double f = -(pi + pj[c]) + 0.5 * (rhoi + rhoj[c]) * mu * (alpha[c] * 0.5 * (ci + cj[c]) + beta[c] * absMu);
       f0 += f * A[0];
       a0 += A[0];
       if constexpr (D > 1) {
@@ -265,10 +263,10 @@ class ConservativeMlsRhs {
         f2 += f * A[D > 2 ? 2 : 0];
         a2 += A[D > 2 ? 2 : 0];
       }
-      sWork += 0.5 * f * dvA;
+      sWork += t.work;
       sDiv += dvg;
       sDvr += dv[0] * gi[0];
-      sBnd += mirror[c] * (0.5 * f * (2.0 * viA + dvA));
+      sBnd += mirror[c] * t.boundary;
       sMu = std::max(sMu, inside * absMu);
       sPairs += inside;
     }
@@ -349,16 +347,15 @@ class ConservativeMlsRhs {
       const Vec<D> gi = shapeGradient(P, i, j, s, r);
       const Vec<D> gj = shapeGradient(P, j, i, -1.0 * s, r);
       const Vec<D> A = 0.5 * (Vi * gi - volume_[j] * gj);
-      double mu = 0.0;
-      const double f = detail::pairStress(P, visc, i, j, s, dv, r2, mu);
-      maxMu = std::max(maxMu, std::fabs(mu));
       const double dvA = dot(dv, A);
-      force += f * A;
+      const detail::PairTerms t = detail::pairTermsOf(P, visc, i, j, dot(dv, s), dvA, dot(vi, A), r2);
+      maxMu = std::max(maxMu, std::fabs(t.mu));
+      force += t.f * A;
       sumA += A;
-      work += 0.5 * f * dvA;
+      work += t.work;
       divV += dot(dv, gi);
       dvrdr += dv[0] * gi[0];
-      if (j >= nReal) boundary += 0.5 * f * (2.0 * dot(vi, A) + dvA);
+      if (j >= nReal) boundary += t.boundary;
     });
     return finish(P, opt, i, force, sumA, work, divV, dvrdr, boundary, maxMu, pairs,
                   [&] { return samplingQualityAt(P, cells, i, kSamplingScale / hi); });
