@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "boundary/ghost_source.hpp"
 #include "boundary/velocity_program.hpp"
 #include "core/particles.hpp"
 
@@ -28,7 +29,7 @@ struct MirrorPlane {
 /// order and each mirrors the real particles and the mirrors of the planes before it,
 /// so corners of orthogonal walls are filled.
 template <int D>
-class MirrorWalls {
+class MirrorWalls : public GhostSource<D> {
  public:
   MirrorWalls() = default;
   explicit MirrorWalls(std::vector<MirrorPlane> planes) : planes_(std::move(planes)) {}
@@ -36,7 +37,7 @@ class MirrorWalls {
   const std::vector<MirrorPlane>& planes() const { return planes_; }
 
   /// Move the pistons to where their programs put them at time t.
-  void setTime(double t) {
+  void setTime(double t) override {
     for (auto& w : planes_) {
       if (!w.program) continue;
       w.position = w.position0 + w.program->displacement(w.time0, t);
@@ -48,7 +49,7 @@ class MirrorWalls {
   /// Append mirror particles (after the real ones and any mirrors already there, which
   /// are mirrored too); `reach` is the largest distance from a wall at which a particle
   /// can be a neighbour of a particle across it.
-  void build(Particles<D>& P, double reach) const {
+  void append(Particles<D>& P, double reach) const override {
     for (const auto& w : planes_) {
       const std::size_t n = P.size();
       auto near = [&](std::size_t j) {
@@ -72,7 +73,7 @@ class MirrorWalls {
 
   /// A real particle that has crossed a wall is put back: position reflected, normal
   /// velocity reversed. Returns how many were put back (a sign of too large a step).
-  std::size_t reflectCrossings(Particles<D>& P) const {
+  std::size_t enforce(Particles<D>& P) const override {
     std::size_t crossed = 0;
     for (const auto& w : planes_) {
       for (std::size_t i = 0; i < P.nReal; ++i) {

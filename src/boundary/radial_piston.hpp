@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstddef>
 
+#include "boundary/ghost_source.hpp"
 #include "boundary/velocity_program.hpp"
 #include "core/particles.hpp"
 
@@ -15,7 +16,7 @@ namespace undex {
 /// analogue of the plane mirror of DESIGN §2). Needs R ≥ reach so that mirrors do not
 /// fold through the centre.
 template <int D>
-class RadialPiston {
+class RadialPiston : public GhostSource<D> {
  public:
   RadialPiston(Vec<D> center, double radius0, double time0, VelocityProgram program)
       : c_(center), r0_(radius0), t0_(time0), program_(std::move(program)), radius_(radius0),
@@ -24,14 +25,14 @@ class RadialPiston {
   double radius() const { return radius_; }
   double velocity() const { return velocity_; }
 
-  void setTime(double t) {
+  void setTime(double t) override {
     radius_ = r0_ + program_.displacement(t0_, t);
     velocity_ = program_.at(t);
   }
 
   bool inside(const Vec<D>& x) const { return norm(x - c_) < radius_; }
 
-  void build(Particles<D>& P, double reach) const {
+  void append(Particles<D>& P, double reach) const override {
     const std::size_t n = P.nReal;
     // A particle at `dist` from the centre is mirrored if it is outside, within reach.
     auto near = [&](double dist) { return !(dist - radius_ >= reach || dist < radius_ || dist == 0.0); };
@@ -58,7 +59,7 @@ class RadialPiston {
 
   /// A real particle inside the piston is put back outside, mirrored, radial velocity
   /// 2u − v_r. Returns how many.
-  std::size_t reflectCrossings(Particles<D>& P) const {
+  std::size_t enforce(Particles<D>& P) const override {
     std::size_t crossed = 0;
     for (std::size_t i = 0; i < P.nReal; ++i) {
       const Vec<D> d = P.position(i) - c_;

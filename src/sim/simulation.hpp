@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <optional>
 #include <string>
@@ -30,7 +31,9 @@
 #include "physics/rhs_conservative.hpp"
 #include "physics/rhs_mls.hpp"
 #include "physics/rhs_mls_conservative.hpp"
+#include "sim/cutout.hpp"
 #include "sim/explosives.hpp"
+#include "sim/interface_seeding.hpp"
 #include "sim/initial_conditions.hpp"
 
 namespace undex {
@@ -73,7 +76,10 @@ class Simulation {
     opt_.hSamplingFloor = c.solver.hSamplingFloor;
     limits_ = TimeStepLimits{c.time.cfl, c.time.accelFactor};
 
-    std::vector<MirrorPlane> planes;
+    // The ghost sources, in the order they append: the radial piston (it mirrors owned
+    // particles only), the symmetry axis, then the walls and pistons, each of which mirrors
+    // the ghosts before it too (so the corners of orthogonal walls fill).
+    std::vector<MirrorPlane> axis, planes;
     for (int k = 0; k < D; ++k)
       for (int side = 0; side < 2; ++side) {
         const BoundarySpec& b = c.boundaries[k][side];
@@ -87,9 +93,8 @@ class Simulation {
           w.program = b.velocity;
           w.velocity = b.velocity.at(c.time.start);
         }
-        planes.push_back(w);
+        (b.kind == BoundaryKind::Axis ? axis : planes).push_back(w);
       }
-    walls_ = MirrorWalls<D>(std::move(planes));
     const double reach0 = CubicSpline<D>::kSupport * c.particles.hFactor * c.particles.dx;
     if (c.radialPiston) {
       const auto& rp = *c.radialPiston;
@@ -100,15 +105,19 @@ class Simulation {
                                     reach0, rp.radius));
       Vec<D> centre;
       for (int k = 0; k < D; ++k) centre[k] = rp.center[k];
-      piston_.emplace(centre, rp.radius, c.time.start, rp.velocity);
+      auto piston = std::make_unique<RadialPiston<D>>(centre, rp.radius, c.time.start, rp.velocity);
+      P_ = makeParticles<D>(c, eos_, [&](const Vec<D>& x) { return !piston->inside(x); });
+      ghosts_.push_back(std::move(piston));
+    } else {
+      P_ = makeParticles<D>(c, eos_, [](const Vec<D>&) { return true; });
     }
-
-    P_ = makeParticles<D>(c, eos_, [this](const Vec<D>& x) { return !piston_ || !piston_->inside(x); });
+    if (!axis.empty()) ghosts_.push_back(std::make_unique<MirrorWalls<D>>(std::move(axis)));
+    if (!planes.empty()) ghosts_.push_back(std::make_unique<MirrorWalls<D>>(std::move(planes)));
     lightExplosives();
-    applyCutout();
+    cutCount_ = applyCutout(P_, c, burnOf_);
     for (const auto& m : c.materials)
       pressureFloor_.push_back(m.pressureFloor ? *m.pressureFloor : -std::numeric_limits<double>::infinity());
-    seedInterface();
+    layer_ = seedInterface(P_, c, burnOf_);
     sortByCell();
     updateEos();
     evaluate();
@@ -190,8 +199,7 @@ class Simulation {
     dtLast_ = s.dtLast;
     boundaryPower_ = s.boundaryPower;
     boundaryWork_ = s.boundaryWork;
-    walls_.setTime(t_);
-    if (piston_) piston_->setTime(t_);
+    for (const auto& g : ghosts_) g->setTime(t_);
     cells_.build(P_.x, P_.size(), s.cellSize, s.cellRadius);
   }
 
@@ -411,12 +419,10 @@ class Simulation {
   /// The drifted particles at time t: the walls and pistons moved there, the particles
   /// that crossed them put back, the burn advanced, the EOS evaluated.
   void advanceTo(double t) {
-    walls_.setTime(t);
-    if (piston_) {
-      piston_->setTime(t);
-      counters_.wallCrossings += piston_->reflectCrossings(P_);
+    for (const auto& g : ghosts_) {
+      g->setTime(t);
+      counters_.wallCrossings += g->enforce(P_);
     }
-    counters_.wallCrossings += walls_.reflectCrossings(P_);
     updateBurn(t);
     updateEos();
   }
@@ -530,8 +536,7 @@ class Simulation {
     const bool mirrorsNeedSupport = case_.solver.formulation == Formulation::MlsConservative;
     const double reach = (mirrorsNeedSupport ? 2.0 : 1.0) * CubicSpline<D>::kSupport * hRange.first;
     P_.resizeState(P_.nReal);
-    if (piston_) piston_->build(P_, reach);
-    walls_.build(P_, reach);
+    for (const auto& g : ghosts_) g->append(P_, reach);
     binParticles(P_.size(), hRange);
     RhsStats st;
     switch (case_.solver.formulation) {
@@ -544,182 +549,6 @@ class Simulation {
     if (!layer_.empty()) layer_.addForce(P_, active);
     boundaryPower_ = 0.0;  // mirrors and interface force, in memory order
     for (std::size_t i = 0; i < P_.nReal; ++i) boundaryPower_ += P_.boundaryPower[i];
-  }
-
-  /// Drop particles of the cut-out material that no signal from the explosive, lit at its
-  /// lighting time and travelling at cutout.speed, can reach by time.end (+ margin).
-  void applyCutout() {
-    const CutoutSpec& cut = case_.cutout;
-    if (cut.material.empty()) return;
-    int mat = -1;
-    for (std::size_t k = 0; k < case_.materials.size(); ++k)
-      if (case_.materials[k].name == cut.material) mat = static_cast<int>(k);
-    std::vector<std::size_t> sources;
-    for (std::size_t i = 0; i < P_.nReal; ++i)
-      if (burnOf_[static_cast<std::size_t>(P_.mat[i])] >= 0) sources.push_back(i);
-    const double horizon = case_.time.end + cut.margin / cut.speed;
-    // An explosive with no initiator (volume burn only) counts as lit at the start.
-    auto lit = [&](std::size_t j) { return std::isfinite(P_.tLight[j]) ? P_.tLight[j] : case_.time.start; };
-    // The sources in blocks of consecutive particles (neighbours on the lattice), each with
-    // its bounding box and the farthest any of its signals gets, (horizon − t_l)·speed: a
-    // particle farther than that from a block's box is out of reach of all its sources, and
-    // the block is skipped. Every other block is tried source by source with the same test,
-    // so the result is exactly that of trying every source.
-    struct Block {
-      std::size_t begin, end;
-      Vec<D> lo, hi;
-      double reach;
-    };
-    constexpr std::size_t kBlock = 32;
-    std::vector<Block> blocks;
-    for (std::size_t b = 0; b < sources.size(); b += kBlock) {
-      Block blk{b, std::min(b + kBlock, sources.size()), {}, {}, 0.0};
-      for (int k = 0; k < D; ++k) blk.lo[k] = blk.hi[k] = P_.x[k][sources[b]];
-      for (std::size_t s = blk.begin; s < blk.end; ++s) {
-        for (int k = 0; k < D; ++k) {
-          blk.lo[k] = std::min(blk.lo[k], P_.x[k][sources[s]]);
-          blk.hi[k] = std::max(blk.hi[k], P_.x[k][sources[s]]);
-        }
-        blk.reach = std::max(blk.reach, (horizon - lit(sources[s])) * cut.speed);
-      }
-      blocks.push_back(blk);
-    }
-    std::vector<std::uint8_t> kept(P_.nReal, 0);
-    const auto n = static_cast<long>(P_.nReal);
-#pragma omp parallel for schedule(dynamic, 1024) if (n > kParallelThreshold)
-    for (long li = 0; li < n; ++li) {
-      const auto i = static_cast<std::size_t>(li);
-      bool reach = P_.mat[i] != mat || sources.empty();
-      for (std::size_t b = 0; !reach && b < blocks.size(); ++b) {
-        const Block& blk = blocks[b];
-        double box2 = 0.0;
-        for (int k = 0; k < D; ++k) {
-          const double d = std::max({blk.lo[k] - P_.x[k][i], P_.x[k][i] - blk.hi[k], 0.0});
-          box2 += d * d;
-        }
-        if (box2 > blk.reach * blk.reach * (1.0 + 1e-9)) continue;  // the margin covers rounding
-        for (std::size_t s = blk.begin; !reach && s < blk.end; ++s) {
-          const std::size_t j = sources[s];
-          double d2 = 0.0;
-          for (int k = 0; k < D; ++k) d2 += (P_.x[k][i] - P_.x[k][j]) * (P_.x[k][i] - P_.x[k][j]);
-          reach = lit(j) + std::sqrt(d2) / cut.speed <= horizon;
-        }
-      }
-      kept[i] = reach ? 1 : 0;
-    }
-    std::vector<std::size_t> keep;
-    for (std::size_t i = 0; i < P_.nReal; ++i)
-      if (kept[i] != 0) keep.push_back(i);
-    cutCount_ = P_.nReal - keep.size();
-    if (cutCount_ == 0) return;
-    P_ = P_.select(keep);  // ids kept: stable, with gaps where particles were cut
-  }
-
-  /// Lay the interface markers on the faces of the explosives' regions that face another
-  /// material: faces inside the domain (not on its boundary or the axis), dx apart, with
-  /// the corners where two such faces meet.
-  void seedInterface() {
-    // Without the repulsion (interface.enabled = false) the markers still ride with the
-    // flow, as passive tracers of the boundary, so that mixing can be measured either way.
-    if (explosives_.empty() || explosives_.size() == case_.materials.size()) return;
-    const double dx = case_.particles.dx;
-    const auto& g = case_.geometry;
-    std::vector<Vec<D>> sites;
-    for (const auto& r : case_.regions) {
-      const int m = static_cast<int>(std::find_if(case_.materials.begin(), case_.materials.end(),
-                                                  [&](const auto& mm) { return mm.name == r.material; }) -
-                                     case_.materials.begin());
-      if (burnOf_[static_cast<std::size_t>(m)] < 0) continue;
-      // The faces where the lattice puts them: half a spacing beyond the outermost
-      // particles of the region, so that no marker sits on a particle when a face of the
-      // box falls on a lattice site (a particle on a marker gets an enormous kick).
-      std::array<double, D> boxMin{}, boxMax{};
-      for (int k = 0; k < D; ++k) {
-        boxMin[k] = std::numeric_limits<double>::max();
-        boxMax[k] = std::numeric_limits<double>::lowest();
-      }
-      for (std::size_t i = 0; i < P_.nReal; ++i) {
-        if (P_.mat[i] != m) continue;
-        bool inside = true;
-        for (int k = 0; k < D; ++k)
-          inside = inside && P_.x[k][i] >= r.boxMin[k] - 0.5 * dx && P_.x[k][i] <= r.boxMax[k] + 0.5 * dx;
-        if (!inside) continue;
-        for (int k = 0; k < D; ++k) {
-          boxMin[k] = std::min(boxMin[k], P_.x[k][i] - 0.5 * dx);
-          boxMax[k] = std::max(boxMax[k], P_.x[k][i] + 0.5 * dx);
-        }
-      }
-      for (int k = 0; k < D; ++k)
-        if (boxMin[k] > boxMax[k]) boxMin[k] = r.boxMin[k], boxMax[k] = r.boxMax[k];  // no particles
-      auto interior = [&](int k, int side) {
-        const double x = side == 0 ? r.boxMin[k] : r.boxMax[k];
-        const double tol = 1e-9 * (g.max[k] - g.min[k]);
-        return x > g.min[k] + tol && x < g.max[k] - tol;
-      };
-      for (int k = 0; k < D; ++k)
-        for (int side = 0; side < 2; ++side) {
-          if (!interior(k, side)) continue;
-          const double xk = side == 0 ? boxMin[k] : boxMax[k];
-          if constexpr (D == 1) {
-            sites.push_back(Vec<D>{{xk}});
-          } else {
-            // A grid on the face over the other axes, clipped to the domain.
-            std::array<long, D> count{};
-            std::array<double, D> lo{}, step{};
-            long total = 1;
-            for (int b = 0; b < D; ++b) {
-              if (b == k) {
-                count[b] = 1;
-                continue;
-              }
-              lo[b] = std::max(boxMin[b], g.min[b]);
-              const double hi = std::min(boxMax[b], g.max[b]);
-              count[b] = std::max(1L, std::lround((hi - lo[b]) / dx));
-              step[b] = (hi - lo[b]) / static_cast<double>(count[b]);
-              total *= count[b];
-            }
-            for (long lin = 0; lin < total; ++lin) {
-              long rem = lin;
-              Vec<D> x;
-              for (int b = 0; b < D; ++b) {
-                if (b == k) {
-                  x[b] = xk;
-                  continue;
-                }
-                x[b] = lo[b] + (static_cast<double>(rem % count[b]) + 0.5) * step[b];
-                rem /= count[b];
-              }
-              sites.push_back(x);
-            }
-            if constexpr (D == 2) {  // corners with the other axis' interior faces
-              const int b = 1 - k;
-              for (int sb = 0; sb < 2; ++sb)
-                if (interior(b, sb) && k == 0) {
-                  Vec<D> x;
-                  x[k] = xk;
-                  x[b] = sb == 0 ? boxMin[b] : boxMax[b];
-                  sites.push_back(x);
-                }
-            }
-          }
-        }
-    }
-    if constexpr (D == 2) {
-      // Polygon order: by angle about the centre of the explosive's boxes, so the markers
-      // trace its outline (closed across the axis in axisymmetric runs).
-      Vec<D> centre{};
-      for (const auto& x : sites) centre += x;
-      centre *= 1.0 / static_cast<double>(std::max<std::size_t>(1, sites.size()));
-      std::sort(sites.begin(), sites.end(), [&](const Vec<D>& a, const Vec<D>& b) {
-        return std::atan2(a[1] - centre[1], a[0] - centre[0]) < std::atan2(b[1] - centre[1], b[0] - centre[0]);
-      });
-    }
-    typename InterfaceLayer<D>::Params p;
-    p.strength = case_.interface.enabled ? case_.interface.strength : 0.0;
-    p.range = case_.interface.range * dx;
-    p.n1 = case_.interface.n1;
-    p.n2 = case_.interface.n2;
-    layer_ = InterfaceLayer<D>(std::move(sites), p);
   }
 
   /// Largest pressure each real particle has seen, when and where (its peak fields).
@@ -791,8 +620,7 @@ class Simulation {
   std::vector<double> burnSpeed_;   ///< per material: D for explosives, 0 otherwise
   RhsOptions opt_;
   TimeStepLimits limits_;
-  MirrorWalls<D> walls_;
-  std::optional<RadialPiston<D>> piston_;
+  std::vector<std::unique_ptr<GhostSource<D>>> ghosts_;  ///< mirrors of walls, axis, pistons
   InterfaceLayer<D> layer_;
   std::vector<double> pressureFloor_;  ///< per material, −∞ where none
   std::size_t cutCount_ = 0;

@@ -120,7 +120,7 @@ TEST(MirrorWalls, HandPickedParticles) {
   for (std::size_t i = 0; i < nReal; ++i) real.push_back(stateOf(P, i));
 
   const MirrorWalls<2> walls(boxPlanes());
-  walls.build(P, reach);
+  walls.append(P, reach);
   ASSERT_EQ(P.nReal, nReal);
   ASSERT_EQ(P.size(), nReal + 9);  // 0 + 1 + 1 + 3 + 3 + 0 + 1 + 0
 
@@ -171,7 +171,7 @@ TEST(MirrorWalls, LatticeBoxGetsAFullGhostLayer) {
   for (int b = 0; b < 10; ++b)
     for (int a = 0; a < 5; ++a) addReal(P, 0.1 + 0.2 * a, 0.1 + 0.2 * b, 0.0, 0.0);
   const MirrorWalls<2> walls(boxPlanes());
-  walls.build(P, 0.25);
+  walls.append(P, 0.25);
   ASSERT_EQ(P.size(), 7u * 12u);
   std::set<std::pair<long, long>> sites;
   for (std::size_t i = 0; i < P.size(); ++i) {
@@ -190,10 +190,10 @@ TEST(MirrorWalls, LatticeBoxGetsAFullGhostLayer) {
   // build() appends; after the caller drops the old mirrors a rebuild gives the same
   // layer again, and with a smaller reach only the real particles remain.
   P.resizeState(P.nReal);
-  walls.build(P, 0.25);
+  walls.append(P, 0.25);
   EXPECT_EQ(P.size(), 7u * 12u);
   P.resizeState(P.nReal);
-  walls.build(P, 0.05);
+  walls.append(P, 0.05);
   EXPECT_EQ(P.size(), 50u);
 }
 
@@ -206,7 +206,7 @@ TEST(MirrorWalls, MirrorsAlreadyPresentAreMirroredToo) {
   addReal(P, 0.5, 0.5, 0.0, 0.0);  // becomes "mirror" 2 below
   P.nReal = 1;                     // particles 1 and 2 are now pre-existing mirrors
   const MirrorWalls<2> walls(boxPlanes());
-  walls.build(P, 0.25);
+  walls.append(P, 0.25);
   ASSERT_EQ(P.size(), 4u);
   EXPECT_EQ(P.m[3], P.m[1]);
   EXPECT_EQ(P.x[0][3], -0.1);
@@ -221,7 +221,7 @@ TEST(MirrorWalls, ReflectCrossingsPutsParticlesBack) {
   addReal(P, 0.5, 1.0, 3.0, -3.0);    // 2: inside, untouched
   addReal(P, 0.5, 2.02, 0.0, 0.1);    // 3: through y = 2 (v_w = −0.5)
   const MirrorWalls<2> walls(boxPlanes());
-  EXPECT_EQ(walls.reflectCrossings(P), 3u);
+  EXPECT_EQ(walls.enforce(P), 3u);
   EXPECT_NEAR(P.x[0][0], 0.05, 1e-15);
   EXPECT_EQ(P.v[0][0], 2.0);
   EXPECT_EQ(P.v[1][0], 0.5);
@@ -234,7 +234,7 @@ TEST(MirrorWalls, ReflectCrossingsPutsParticlesBack) {
   EXPECT_NEAR(P.x[1][3], 1.98, 1e-15);
   EXPECT_NEAR(P.v[1][3], 2.0 * -0.5 - 0.1, 1e-15);
   // Everything is inside now: a second pass finds nothing.
-  EXPECT_EQ(walls.reflectCrossings(P), 0u);
+  EXPECT_EQ(walls.enforce(P), 0u);
 }
 
 TEST(MirrorWalls, ReflectCrossingsCornerAndMirrorsUntouched) {
@@ -242,11 +242,11 @@ TEST(MirrorWalls, ReflectCrossingsCornerAndMirrorsUntouched) {
   addReal(P, -0.1, -0.2, -1.0, -2.0);  // through both fixed walls at the corner
   addReal(P, 0.5, 0.1, 0.0, 0.0);
   const MirrorWalls<2> walls(boxPlanes());
-  walls.build(P, 0.25);  // mirrors of particle 1 (and of 0, which lies outside)
+  walls.append(P, 0.25);  // mirrors of particle 1 (and of 0, which lies outside)
   const std::size_t n = P.size();
   std::vector<State> mirrors;
   for (std::size_t g = P.nReal; g < n; ++g) mirrors.push_back(stateOf(P, g));
-  const std::size_t crossed = walls.reflectCrossings(P);
+  const std::size_t crossed = walls.enforce(P);
   EXPECT_GE(crossed, 1u);
   EXPECT_NEAR(P.x[0][0], 0.1, 1e-15);
   EXPECT_NEAR(P.x[1][0], 0.2, 1e-15);

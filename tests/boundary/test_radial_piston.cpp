@@ -91,7 +91,7 @@ TEST(RadialPiston, MirrorsExactlyTheParticlesWithinReachOutsideTheCircle) {
   const Particles<2> before = P;
 
   RadialPiston<2> piston(kCentre, kR0, kT0, ramp());
-  piston.build(P, reach);
+  piston.append(P, reach);
   ASSERT_EQ(P.nReal, nReal);
   std::vector<std::size_t> expected = {0, 4, 5, 7};
   for (std::size_t j = 9; j < nReal; ++j) expected.push_back(j);
@@ -163,7 +163,7 @@ TEST(RadialPiston, SetTimeMovesTheRadiusByTheIntegralOfTheProgram) {
   Particles<2> P;
   addPolar(P, 0.9, 0.0, -0.1, 0.0);
   addPolar(P, 0.6, 1.0, 0.0, 0.0);  // inside the grown piston: not mirrored
-  piston.build(P, 0.25);
+  piston.append(P, 0.25);
   ASSERT_EQ(P.size(), 3u);
   EXPECT_NEAR(P.x[0][2], kCentre[0] + 0.7, 1e-14);
   EXPECT_NEAR(P.x[1][2], kCentre[1], 1e-14);
@@ -186,7 +186,7 @@ TEST(RadialPiston, ReflectCrossingsPutsInsideParticlesBackOutside) {
   P.x[0][4] = kCentre[0] + 0.1;
   P.x[1][4] = kCentre[1];
 
-  EXPECT_EQ(piston.reflectCrossings(P), 2u);
+  EXPECT_EQ(piston.enforce(P), 2u);
   const double R = piston.radius(), u = piston.velocity();
   for (const std::size_t i : {std::size_t{0}, std::size_t{1}}) {
     SCOPED_TRACE("particle " + std::to_string(i));
@@ -211,13 +211,13 @@ TEST(RadialPiston, ReflectCrossingsPutsInsideParticlesBackOutside) {
   }
   EXPECT_EQ(P.x[0][4], kCentre[0] + 0.1);
   // Nothing is left inside: a second pass finds nothing.
-  EXPECT_EQ(piston.reflectCrossings(P), 0u);
+  EXPECT_EQ(piston.enforce(P), 0u);
 
   // At the initial radius (exactly 0.5) a particle exactly on the surface stays put.
   const RadialPiston<2> fresh(kCentre, kR0, kT0, ramp());
   Particles<2> S;
   addPolar(S, 0.5, 0.0, -0.3, 0.0);
-  EXPECT_EQ(fresh.reflectCrossings(S), 0u);
+  EXPECT_EQ(fresh.enforce(S), 0u);
   EXPECT_EQ(S.x[0][0], 0.75);
   EXPECT_EQ(S.v[0][0], -0.3);
 }
