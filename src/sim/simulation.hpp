@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <numeric>
@@ -351,6 +352,9 @@ class Simulation {
     const std::int64_t ratio = case_.solver.limiterRatio;
     if (ratio == 0) return;
     const std::size_t nReal = P_.nReal;
+    if (active.all && std::adjacent_find(length_.begin(), length_.begin() + static_cast<long>(nReal),
+                                         std::not_equal_to<>()) == length_.begin() + static_cast<long>(nReal))
+      return;  // every particle due and on one rung: nothing to limit, no one to wake
     const std::int64_t now = blocks_.now();
     limited_.resize(nReal);
     wakes_.resize(static_cast<std::size_t>(omp_get_max_threads()));
