@@ -331,8 +331,9 @@ class Simulation {
   /// with different kicks, and the difference is largest where the force changes fast.
   /// Measured (docs/theory.md): on the hot slab this rule takes the energy error from
   /// 2.3e-4 to 2.3e-5 and on the cylindrical Noh problem from 3.2e-4 to 5.3e-5, for 3-10 %
-  /// more particle updates; 0.01 c is the approach speed, in units of the sound speed, below
-  /// which a compression is acoustic (1 % of c moves a water particle ~1 MPa).
+  /// more particle updates. μ is about the pair's approach speed: in water 0.01 c = 15 m/s,
+  /// a pressure jump ρ c Δu ≈ 22 MPa, far below the GPa shocks of a charge. The threshold was
+  /// not tuned: the hot slab's energy error is 2.5e-5 at 0, 2.3e-5 at 0.01, 4.4e-5 at 0.1.
   static constexpr double kShockMu = 0.01;
   std::int64_t limiterRatioOf(std::size_t i, std::int64_t ratio) const {
     return P_.maxMu[i] > kShockMu * P_.c[i] ? 1 : ratio;
