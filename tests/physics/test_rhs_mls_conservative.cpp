@@ -261,6 +261,22 @@ TEST(ConservativeMls, KernelGradientFallbackStaysConservative) {
   EXPECT_LT(std::fabs(t.power), 1e-12 * t.powerScale);
 }
 
+/// The rates of two evaluations of the same particles by two paths that sum the same
+/// terms in another order: equal to round-off (max|μ| exactly, a maximum of the same values).
+void expectSameRates(const Particles<2>& P, const Particles<2>& Q, bool boundaryPower) {
+  for (std::size_t i = 0; i < P.nReal; ++i) {
+    const double aScale = std::hypot(Q.a[0][i], Q.a[1][i]) + 1e-3 * Q.p[i] / (Q.rho[i] * kDx);
+    EXPECT_NEAR(P.a[0][i], Q.a[0][i], 1e-11 * aScale) << i;  // summed in another order
+    EXPECT_NEAR(P.a[1][i], Q.a[1][i], 1e-11 * aScale) << i;
+    EXPECT_NEAR(P.de[i], Q.de[i], 1e-11 * std::fabs(Q.de[i]) + 1e-6) << i;
+    EXPECT_NEAR(P.drho[i], Q.drho[i], 1e-11 * std::fabs(Q.drho[i]) + 1e-6) << i;
+    if (boundaryPower) {
+      EXPECT_NEAR(P.boundaryPower[i], Q.boundaryPower[i], 1e-11 * std::fabs(Q.boundaryPower[i]) + 1e-6) << i;
+    }
+    EXPECT_EQ(P.maxMu[i], Q.maxMu[i]) << i;
+  }
+}
+
 TEST(ConservativeMls, CachedAndGeneralPathsAgree) {
   // The flat cached loop and the general one-by-one path are the same formulas.
   auto P = disorderedGas(16, 1, 0.3, 0.5);
@@ -269,14 +285,7 @@ TEST(ConservativeMls, CachedAndGeneralPathsAgree) {
   general.useGeneralPathOnly(true);
   cached.compute(P, binned(P), twoMaterials(1));
   general.compute(Q, binned(Q), twoMaterials(1));
-  for (std::size_t i = 0; i < P.nReal; ++i) {
-    const double aScale = std::hypot(Q.a[0][i], Q.a[1][i]) + 1e-3 * Q.p[i] / (Q.rho[i] * kDx);
-    EXPECT_NEAR(P.a[0][i], Q.a[0][i], 1e-11 * aScale) << i;  // summed in another order
-    EXPECT_NEAR(P.a[1][i], Q.a[1][i], 1e-11 * aScale) << i;
-    EXPECT_NEAR(P.de[i], Q.de[i], 1e-11 * std::fabs(Q.de[i]) + 1e-6) << i;
-    EXPECT_NEAR(P.drho[i], Q.drho[i], 1e-11 * std::fabs(Q.drho[i]) + 1e-6) << i;
-    EXPECT_EQ(P.maxMu[i], Q.maxMu[i]) << i;
-  }
+  expectSameRates(P, Q, /*boundaryPower=*/false);
 }
 
 TEST(PaperMls, CachedAndGeneralPathsAgree) {
@@ -294,15 +303,7 @@ TEST(PaperMls, CachedAndGeneralPathsAgree) {
     fallbacks += P.fallback[i];
   }
   EXPECT_LT(fallbacks, P.nReal / 4);  // most particles take the flat loop
-  for (std::size_t i = 0; i < P.nReal; ++i) {
-    const double aScale = std::hypot(Q.a[0][i], Q.a[1][i]) + 1e-3 * Q.p[i] / (Q.rho[i] * kDx);
-    EXPECT_NEAR(P.a[0][i], Q.a[0][i], 1e-11 * aScale) << i;  // summed in another order
-    EXPECT_NEAR(P.a[1][i], Q.a[1][i], 1e-11 * aScale) << i;
-    EXPECT_NEAR(P.de[i], Q.de[i], 1e-11 * std::fabs(Q.de[i]) + 1e-6) << i;
-    EXPECT_NEAR(P.drho[i], Q.drho[i], 1e-11 * std::fabs(Q.drho[i]) + 1e-6) << i;
-    EXPECT_NEAR(P.boundaryPower[i], Q.boundaryPower[i], 1e-11 * std::fabs(Q.boundaryPower[i]) + 1e-6) << i;
-    EXPECT_EQ(P.maxMu[i], Q.maxMu[i]) << i;
-  }
+  expectSameRates(P, Q, /*boundaryPower=*/true);
 }
 
 }  // namespace
