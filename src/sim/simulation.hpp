@@ -277,7 +277,6 @@ class Simulation {
     for (std::size_t i = 0; i < n; ++i) length_[i] = blocks_.lengthFor(ownStep_[i], 0);
     limitSteps(ActiveSpan::everyone());
     for (std::size_t i = 0; i < n; ++i) blocks_.open(P_, i, length_[i]);
-    active_.clear();
     for (;;) {
       const std::int64_t tick = blocks_.nextEnd();
       const double dtSub = blocks_.seconds(tick - blocks_.now());
