@@ -65,6 +65,16 @@ inline double particleTimeStep(const Particles<D>& P, const ViscosityTable& visc
   return particleStep(P, visc, lim, burnSpeed, i).dt;
 }
 
+/// A StepLimit's short name, for outputs: "signal", "acceleration", "burn".
+inline const char* stepLimitName(StepLimit limit) {
+  switch (limit) {
+    case StepLimit::signal: return "signal";
+    case StepLimit::acceleration: return "acceleration";
+    case StepLimit::burn: return "burn";
+  }
+  return "?";
+}
+
 /// The name of a StepLimit's term, for messages.
 inline const char* describe(StepLimit limit) {
   switch (limit) {

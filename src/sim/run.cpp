@@ -225,6 +225,7 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
     log << fmt::format("interface markers {}, water particles cut out {}\n", sim.interfaceLayer().size(),
                        sim.cutCount());
   }
+  nlohmann::json censuses = nlohmann::json::array();  // the rungs at each snapshot (individual steps)
   auto writeOutput = [&] {
     snaps.write(sim.particles(), sim.time());
     snapshotTimesWritten.push_back(sim.time());
@@ -238,6 +239,26 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
     log << fmt::format("snapshot {} at t = {:.6e} s, step {}{}, own steps ≥ 8 dt {:.1f} % (individual-step work "
                        "{:.3f})\n",
                        snaps.count() - 1, sim.time(), sim.counters().steps, extra, 100.0 * longer, steps.work);
+    const RungCensus& rc = sim.rungCensus();
+    if (!rc.limited.empty()) {
+      log << "  rungs of the big step from t = " << fmt::format("{:.6e} s (Δ = {:.4e} s)", rc.start, rc.dtBig)
+          << ", particles per rung (own step → limited):";
+      for (std::size_t r = 0; r < std::max(rc.own.size(), rc.limited.size()); ++r)
+        log << fmt::format(" {}: {} → {}", r, r < rc.own.size() ? rc.own[r] : 0, r < rc.limited.size() ? rc.limited[r] : 0);
+      log << fmt::format("; rung {} set by", rc.deepest);
+      nlohmann::json setters = nlohmann::json::array();
+      for (std::size_t m = 0; m < c.materials.size(); ++m)
+        for (StepLimit l : {StepLimit::signal, StepLimit::acceleration, StepLimit::burn}) {
+          const std::size_t k = rc.settersOf(static_cast<int>(m), l);
+          if (k == 0) continue;
+          log << fmt::format(" {} {} ({})", k, c.materials[m].name, stepLimitName(l));
+          setters.push_back({{"material", c.materials[m].name}, {"limit", stepLimitName(l)}, {"particles", k}});
+        }
+      log << "\n";
+      censuses.push_back({{"snapshot_time", sim.time()}, {"big_step_start", rc.start}, {"big_step", rc.dtBig},
+                          {"own_rungs", rc.own}, {"limited_rungs", rc.limited}, {"deepest_rung", rc.deepest},
+                          {"deepest_set_by", setters}});
+    }
   };
 
   // Checkpoints: every output.checkpoint_interval of simulated time (after the step that
@@ -356,6 +377,7 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
                           (static_cast<double>(cnt.steps) * static_cast<double>(sim.particles().nReal))
                     : 1.0;
   j["time_stepping"]["wake_ups"] = cnt.wakeUps;
+  j["time_stepping"]["rungs_at_snapshots"] = censuses;
   j["mls_fallbacks"] = cnt.fallbacks;
   {
     // What individual (block) time steps would save (src/integrate/timestep.hpp, StepClasses).

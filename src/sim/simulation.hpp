@@ -24,6 +24,7 @@
 #include "diagnostics/conservation.hpp"
 #include "eos/eos.hpp"
 #include "integrate/block_steps.hpp"
+#include "integrate/rung_census.hpp"
 #include "integrate/leapfrog.hpp"
 #include "integrate/timestep.hpp"
 #include "io/case.hpp"
@@ -136,6 +137,9 @@ class Simulation {
   double firstTimeStep() const { return dtFirst_; }
   /// The particles' own stable steps against the global one, at the current state.
   StepClasses stepClasses() const { return undex::stepClasses(P_, opt_.viscosity, limits_, burnSpeed_); }
+  /// The rungs of the last big step of individual time steps that was not cut short by the
+  /// output time, as chosen at its start (empty before the first one and with global steps).
+  const RungCensus& rungCensus() const { return census_; }
   double lastTimeStep() const { return dtLast_; }
   ConservationSums<D> conservation() const { return conservationSums(P_); }
   /// Work done on the fluid by the boundaries since the start [J] (per unit area in 1D
@@ -275,7 +279,11 @@ class Simulation {
     const double t0 = t_;
     blocks_.startBigStep(n, dtBig);
     for (std::size_t i = 0; i < n; ++i) length_[i] = blocks_.lengthFor(ownStep_[i], 0);
+    ownLength_.assign(length_.begin(), length_.begin() + static_cast<long>(n));
     limitSteps(ActiveSpan::everyone());
+    if (!reaches)  // a big step cut short by the output time has fewer rungs: not representative
+      takeRungCensus(census_, t0, dtBig, BlockSteps<D>::kTicks, ownLength_, length_, P_.mat, n, opt_.viscosity.alpha.size(),
+                     [&](std::size_t i) { return particleStep(P_, opt_.viscosity, limits_, burnSpeed_, i).limit; });
     for (std::size_t i = 0; i < n; ++i) blocks_.open(P_, i, length_[i]);
     for (;;) {
       const std::int64_t tick = blocks_.nextEnd();
@@ -640,6 +648,8 @@ class Simulation {
   // within a big step and dead at a synchronisation (so a checkpoint holds none of it).
   BlockSteps<D> blocks_;
   std::vector<double> ownStep_;                 ///< each particle's own stable step [s]
+  std::vector<std::int64_t> ownLength_;         ///< the step lengths before the limiter, at a big step's start
+  RungCensus census_;                           ///< the last big step's rungs
   std::vector<std::int64_t> length_, limited_;  ///< the step lengths chosen [ticks]
   std::vector<std::uint32_t> active_;           ///< the particles due now
   struct Wake {

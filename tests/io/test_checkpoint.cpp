@@ -39,8 +39,10 @@ struct TempDir {
   }
 };
 
+// Global steps: the fixture counts steps (a step of individual time steps is a big step of
+// many time levels; IndividualSteps.RestartAtASynchronisationContinuesBitForBit covers those).
 CaseSpec sepCase() {
-  return testing::loadCase("sep_cylinder.toml", {"particles.dx=1e-3", "time.end=1e-6"});
+  return testing::loadCase("sep_cylinder.toml", {"particles.dx=1e-3", "time.end=1e-6", "solver.time_stepping=\"global\""});
 }
 
 /// The SEP charge 25 steps in (the detonation has started; the markers have moved).

@@ -42,7 +42,8 @@ TEST(IndividualSteps, OneRungIsTheGlobalStepBitForBitInTheSepCharge) {
   // max_rung = 0: the big step is the smallest particle step, so every particle is on
   // rung 0 and the individual stepper must do exactly what the global one does (burn,
   // interface markers, the axis' mirrors, a re-sort after 16 steps).
-  const CaseSpec global = testing::loadCase("sep_cylinder.toml", {"particles.dx=2e-3"});
+  const CaseSpec global =
+      testing::loadCase("sep_cylinder.toml", {"particles.dx=2e-3", "solver.time_stepping=\"global\""});
   const CaseSpec oneRung = testing::loadCase(
       "sep_cylinder.toml", {"particles.dx=2e-3", "solver.time_stepping=\"individual\"", "solver.max_rung=0"});
   const auto a = runSteps<2>(global, 40), b = runSteps<2>(oneRung, 40);

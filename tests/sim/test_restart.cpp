@@ -54,7 +54,10 @@ TEST(Restart, SodCoarseEndsBitwiseAsTheUninterruptedRun) {
 }
 
 TEST(Restart, SepCylinderEndsBitwiseAsTheUninterruptedRun) {
-  const CaseSpec c = testing::loadCase("sep_cylinder.toml", {"particles.dx=1e-3", "time.end=2e-6"});
+  // Global steps: 37 steps and a re-sort after the restart are counted in global steps
+  // (IndividualSteps.RestartAtASynchronisationContinuesBitForBit restarts individual ones).
+  const CaseSpec c = testing::loadCase("sep_cylinder.toml",
+                                       {"particles.dx=1e-3", "time.end=2e-6", "solver.time_stepping=\"global\""});
   expectRestartIsBitwise<2>(c, 37, "sep");
 }
 
