@@ -6,6 +6,10 @@ A check is one measured number against one bound, with the reason for the bound 
 source of the reference; a check without a bound is "reported". The measuring is done by
 the case's plot script (its --json output), so no analysis is written twice: the checks
 modules only pick numbers out of that JSON (or summary.json) and compare them.
+
+A run can be made in both time-stepping modes (Context.run_modes): the case's mode first,
+then the other, the same checks on each, marked with their run's mode (in_mode); the report
+puts the pairs side by side (report.py).
 """
 import json
 import math
@@ -14,6 +18,7 @@ import shutil
 import subprocess
 import sys
 import time
+import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -23,6 +28,7 @@ PAPER_MLS_KNOWN = ("the paper's MLS form is not conservative (its shape gradient
                    "does not conserve energy and converges to wrong jump conditions at strong fronts (Hou & "
                    "LeFloch 1994); the mls_conservative form meets this bound")
 PYTHON = "/usr/bin/python3"  # the system interpreter, which has numpy and matplotlib
+MODES = ("global", "individual")  # solver.time_stepping; the report's side-by-side columns in this order
 
 # Comparison operators: symbol in the report -> predicate(measured, bound).
 OPS = {
@@ -55,6 +61,12 @@ class Check:
     # (the paper's MLS form is not conservative): the check still has its bound and shows
     # as "known FAIL" with this explanation; it passes if the number comes within the bound.
     known: str = ""
+    mode: str = ""  # the run's solver.time_stepping ("" where not recorded); the label carries it
+
+    @property
+    def label(self):
+        """The run with its time-stepping mode, e.g. "mls_conservative N = 500 (individual steps)"."""
+        return f"{self.run} ({self.mode} steps)" if self.mode else self.run
 
     @property
     def status(self):
@@ -91,9 +103,10 @@ class Check:
         return f"{self.op} {self.text(self.bound, self.bfmt)}"
 
     def as_dict(self):
-        return {"case": self.case, "run": self.run, "quantity": self.quantity, "measured": self.measured,
-                "unit": self.unit, "comparison": self.op, "bound": self.bound, "status": self.status,
-                "reason": self.reason, "reference": self.reference, "note": self.note, "known": self.known}
+        return {"case": self.case, "run": self.label, "time_stepping": self.mode or None, "quantity": self.quantity,
+                "measured": self.measured, "unit": self.unit, "comparison": self.op, "bound": self.bound,
+                "status": self.status, "reason": self.reason, "reference": self.reference, "note": self.note,
+                "known": self.known}
 
 
 @dataclass
@@ -104,6 +117,7 @@ class RunResult:
     message: str = ""
     wall: float = 0.0
     reused: bool = False
+    mode: str = ""  # solver.time_stepping, from summary.json ("" when the run wrote none)
 
 
 @dataclass
@@ -124,6 +138,7 @@ class Context:
     reuse: bool = False
     log: list = field(default_factory=list)
     failures: list = field(default_factory=list)  # (what, message) of runs/scripts that broke
+    paired: dict = field(default_factory=dict)  # case -> [(run name, {mode: RunResult})] of run_modes
 
     def figure_dir(self, case):
         d = self.figure_root / case
@@ -139,7 +154,7 @@ class Context:
         out = self.run_root / name
         if self.reuse and _completed(out, sets):
             self.say(f"   {name}: reused")
-            return RunResult(name, out, True, reused=True)
+            return RunResult(name, out, True, reused=True, mode=_mode(out))
         if out.exists():
             shutil.rmtree(out)
         cmd = [self.undex, "run", f"cases/{case_file}", "-o", rel(out), "--quiet",
@@ -156,7 +171,23 @@ class Context:
         self.say(f"   {name}: {'done' if ok else 'FAILED'} in {wall:.1f} s" + ("" if ok else f" ({msg})"))
         if not ok:
             self.failures.append((f"run {name}", msg))
-        return RunResult(name, out, ok, msg, wall)
+        return RunResult(name, out, ok, msg, wall, mode=_mode(out))
+
+    def run_modes(self, case, name, case_file, sets=(), threads=None):
+        """The run `run(name, case_file, sets)` (the primary, in the mode the case file and sets
+        give), then the same case in the other time-stepping mode into name_<other>:
+        [(mode, RunResult)], the primary first. Each check of the primary is to be made on the
+        second too, with the same bound (Check.mode tells them apart); the pair is kept for the
+        report's side-by-side table of the case."""
+        primary = self.run(name, case_file, sets, threads)
+        mode = primary.mode or _case_mode(case_file, sets)
+        other = MODES[1 - MODES.index(mode)]
+        second = self.run(f"{name}_{other}", case_file, [*_without_mode(sets), f"solver.time_stepping={other}"],
+                          threads)
+        primary.mode, second.mode = mode, second.mode or other  # a run that broke has no summary to say it
+        pair = [(mode, primary), (other, second)]
+        self.paired.setdefault(case, []).append((name, dict(pair)))
+        return pair
 
     def plot(self, script, args, json_path=None, stdout_to=None):
         """Run validation/<script> with args (and --json json_path); its JSON, or None if it failed."""
@@ -204,6 +235,36 @@ def _completed(out, sets):
 
 def summary(run):
     return json.loads((Path(run.dir) / "summary.json").read_text())
+
+
+def in_mode(checks, mode):
+    """The checks, marked as made on a run in time-stepping mode `mode` (their labels say it)."""
+    for c in checks:
+        c.mode = mode
+    return checks
+
+
+def _mode(out):
+    """solver.time_stepping of the run in out, from its summary.json ("" if it wrote none)."""
+    try:
+        return json.loads((out / "summary.json").read_text())["time_stepping"]["mode"]
+    except (OSError, ValueError, KeyError):
+        return ""
+
+
+def _without_mode(sets):
+    return [s for s in sets if not s.replace(" ", "").startswith("solver.time_stepping=")]
+
+
+def _case_mode(case_file, sets):
+    """The mode a run would have had, for a primary run that wrote no summary: the last --set
+    of solver.time_stepping, else the case file's, else undex's default."""
+    for s in reversed(list(sets)):
+        key, _, value = s.partition("=")
+        if key.strip() == "solver.time_stepping":
+            return value.strip().strip('"')
+    case = tomllib.loads((ROOT / "cases" / case_file).read_text())
+    return case.get("solver", {}).get("time_stepping", "global")
 
 
 def run_failed(case, run, what):

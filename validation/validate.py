@@ -7,7 +7,9 @@ Usage: /usr/bin/python3 validation/validate.py [--undex PATH] [--quick] [--only 
 
 Cases (in this order): sod, noh, water_shock, piston, tnt_slab, sep_cylinder; each is the
 folder validation/<case>/ whose checks.py runs undex, measures with the folder's plot
-script and compares with the bounds (reasons and references with each bound).
+script and compares with the bounds (reasons and references with each bound). The water
+shock, piston, TNT slab and SEP cases make their conservative-MLS runs in both time-stepping
+modes, the same checks on each (harness.Context.run_modes; docs/validation.md).
 
 A full run of every case writes validation/report.md, the figures and the results files in
 validation/<case>/ (the repository's report is the one the last full run produced). --quick
@@ -111,7 +113,7 @@ def main(argv=None):
                                           reference=f"{type(err).__name__}: {err}")], []
         for c in checks:
             if c.status in ("FAIL", "known"):
-                ctx.say(f"   {'FAIL' if c.status == 'FAIL' else 'known FAIL'} {c.run}: {c.quantity} = "
+                ctx.say(f"   {'FAIL' if c.status == 'FAIL' else 'known FAIL'} {c.label}: {c.quantity} = "
                         f"{c.measured_text()} (bound {c.bound_text()})")
         sections.append((mod, checks, figs, time.monotonic() - c0))
     wall = time.monotonic() - t0
@@ -127,7 +129,7 @@ def main(argv=None):
         "command": "undex validate" + (" --quick" if a.quick else "") + (f" --only {' '.join(a.only)}" if a.only else ""),
     }
     report.parent.mkdir(parents=True, exist_ok=True)
-    report.write_text(rep.markdown(header, sections, ctx.failures, report.parent, ROOT))
+    report.write_text(rep.markdown(header, sections, ctx.failures, report.parent, ROOT, ctx.paired))
     all_checks = [c for _, cs, _, _ in sections for c in cs]
     (runs / f"report-{mode}.json").write_text(json.dumps(
         {"header": header, "checks": [c.as_dict() for c in all_checks],

@@ -1,6 +1,6 @@
 """The paper's piston problem: the checks of `undex validate` (bounds and reasons from
 tests/validation/test_piston.cpp; the measuring is validation/piston/plot_piston.py --json)."""
-from harness import PAPER_MLS_KNOWN, Check, run_failed, summary
+from harness import PAPER_MLS_KNOWN, Check, in_mode, run_failed, summary
 
 NAME = "piston"
 TITLE = "Piston problem (paper Figs. 1–2)"
@@ -22,27 +22,37 @@ ENERGY = {
 
 
 def validate(ctx):
+    """Both geometries in the case's time-stepping mode; the mls_conservative pair also in the
+    other mode (Context.run_modes), compared the same way, its figures beside the runs."""
     dx = 5e-4 if ctx.quick else 2.5e-4
     checks, figs, lines = [], [], []  # lines: results.txt, the plot script's output
     for f in ("mls", "mls_conservative"):
         sets = [f"particles.dx={dx!r}", f"solver.formulation={f}"]
         tag = "" if f == "mls" else f"_{f}"
-        one = ctx.run(f"piston_cylindrical{tag}", "piston_cylindrical.toml", sets)
-        two = ctx.run(f"piston_cartesian{tag}", "piston_cartesian.toml", sets)
-        failed = [run_failed(NAME, r, r.name) for r in (one, two) if not r.ok]
-        checks += failed
-        if not failed:
-            c, fg = _compare(ctx, f, tag, dx, one, two, lines)
-            checks += c
-            figs += fg
+        if f == "mls":
+            pairs = [[(None, ctx.run(f"piston_cylindrical{tag}", "piston_cylindrical.toml", sets)),
+                      (None, ctx.run(f"piston_cartesian{tag}", "piston_cartesian.toml", sets))]]
+        else:  # per mode, the 1D and the 2D run
+            pairs = zip(ctx.run_modes(NAME, f"piston_cylindrical{tag}", "piston_cylindrical.toml", sets),
+                        ctx.run_modes(NAME, f"piston_cartesian{tag}", "piston_cartesian.toml", sets))
+        for k, ((mode, one), (_, two)) in enumerate(pairs):
+            mode = mode or one.mode
+            failed = in_mode([run_failed(NAME, r, r.name) for r in (one, two) if not r.ok], mode)
+            checks += failed
+            if not failed:
+                # the primary mode's figures go in the report, the other's beside its runs
+                prefix = ctx.figure_dir(NAME) / f"piston{tag}" if k == 0 else ctx.run_root / f"piston{tag}_{mode}"
+                c, fg = _compare(ctx, f, dx, one, two, prefix, lines)
+                checks += in_mode(c, mode)
+                figs += fg if k == 0 else []
     ctx.results_path(NAME, "results.txt").write_text("".join(lines))
     return checks, figs
 
 
-def _compare(ctx, f, tag, dx, one, two, lines):
-    prefix = ctx.figure_dir(NAME) / f"piston{tag}"
-    lines.append(f"{f}:\n")
-    m = ctx.plot("piston/plot_piston.py", [one.dir, two.dir, "-o", prefix], ctx.run_root / f"piston{tag}.json", lines)
+def _compare(ctx, f, dx, one, two, prefix, lines):
+    lines.append(f"{f}, {one.mode} steps:\n")
+    m = ctx.plot("piston/plot_piston.py", [one.dir, two.dir, "-o", prefix], ctx.run_root / f"{prefix.name}.json",
+                 lines)
     if m is None:
         return [], []
     label = f"1D cylindrical vs 2D Cartesian {f}, dx = {dx * 1e3:g} mm"

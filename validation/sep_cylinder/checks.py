@@ -4,7 +4,7 @@ come from tests/validation/test_sep_cylinder.cpp and DESIGN §4)."""
 import csv
 import json
 
-from harness import PAPER_MLS_KNOWN, Check, run_failed, summary
+from harness import PAPER_MLS_KNOWN, Check, in_mode, run_failed, summary
 
 NAME = "sep_cylinder"
 TITLE = "SEP cylinder in water (paper Figs. 5–6)"
@@ -17,46 +17,33 @@ ABOUT = ("The paper's main problem: a SEP charge 10 mm in diameter and 250 mm lo
 REFERENCE = ("no published numbers in the paper's text: the references follow from the physics "
              "(validation/sep_cylinder/README.md; DESIGN §4)")
 HUGONIOT_MARGIN_DEG = 1.0
+CAPTIONS = {
+    "fig5_outline.png": "SEP: the underwater shock (UWS) and the gas–water boundary at the end time "
+                        "(the paper's Fig. 5)",
+    "fig6_peak_pressure.png": "SEP: peak pressure along the shock against r/r0 (the paper's Fig. 6)",
+    "cone_angle.png": "SEP: the cone half-angle, the Mach limit and the front's own Hugoniot angle",
+    "steady_front.png": "SEP: the front at t2 against the front at t1 moved on by D (t2 − t1)",
+    "pressure_map.png": "SEP: pressure at the end time",
+    "mixing.png": "SEP: water inside the gas, gas outside it, gaps, against time",
+    "gauges.png": "SEP: pressure at the gauges",
+}
 
 
 def validate(ctx):
-    checks, figures = [], []
+    """The case in its time-stepping mode and in the other (Context.run_modes), the same checks
+    on both; the figures in the report are the first's, the other's stay beside its run."""
+    checks, figures, lines = [], [], []
     sets = ["particles.dx=1e-3", "time.end=16e-6"] if ctx.quick else []
-    run = ctx.run("sep_cylinder_quick" if ctx.quick else "sep_cylinder_full", "sep_cylinder.toml", sets)
     label = "dx = 1 mm, to 16 µs" if ctx.quick else "dx = 0.5 mm, to 36 µs"
-    if not run.ok:
-        return [run_failed(NAME, run, label)], []
-    outdir = ctx.figure_dir(NAME) / ("quick" if ctx.quick else "full")
-    lines = []
-    if ctx.plot("sep_cylinder/plot_sep.py", [run.dir, "-o", outdir], None, lines) is None:
-        return checks, []
-    m = json.loads((outdir / "sep_checks.json").read_text())
-    checks += _plot_sep_checks(label, m, ctx.quick)
-    checks += _mixing_checks(label, run, ctx.quick)
-    s = summary(run)
-    conservative = s.get("formulation") in ("conservative", "mls_conservative")
-    checks.append(Check(NAME, label, "energy balance error", s["conservation"]["energy_balance_error"], "", "|·| ≤",
-                        1e-3 if conservative else 0.01,
-                        "the case's conservative MLS form conserves Σ m (e + v²/2) pair by pair, the chemical energy "
-                        "included; the mirrors' and the interface repulsion's work is W, the pressure floor acts "
-                        "only through p: what is left is the time integration across the burn front, bound 1e-3 as "
-                        "in the TNT slab (test_sep_cylinder.cpp)" if conservative else
-                        "a validation allows the MLS form 1 % (the accuracy asked of the other answers; no test "
-                        "sets a bound here)", "conservation of energy, the chemical energy e0 included; "
-                        "(E − E0 − W)/max(|E0|, |E|, |W|) from summary.json", fmt=".2e", bfmt=".0e",
-                        known="" if conservative else PAPER_MLS_KNOWN))
-    captions = {
-        "fig5_outline.png": "SEP: the underwater shock (UWS) and the gas–water boundary at the end time (the paper's Fig. 5)",
-        "fig6_peak_pressure.png": "SEP: peak pressure along the shock against r/r0 (the paper's Fig. 6)",
-        "cone_angle.png": "SEP: the cone half-angle, the Mach limit and the front's own Hugoniot angle",
-        "steady_front.png": "SEP: the front at t2 against the front at t1 moved on by D (t2 − t1)",
-        "pressure_map.png": "SEP: pressure at the end time",
-        "mixing.png": "SEP: water inside the gas, gas outside it, gaps, against time",
-        "gauges.png": "SEP: pressure at the gauges",
-    }
-    for name, caption in captions.items():
-        if (outdir / name).is_file():
-            figures.append((outdir / name, caption))
+    pair = ctx.run_modes(NAME, "sep_cylinder_quick" if ctx.quick else "sep_cylinder_full", "sep_cylinder.toml", sets)
+    for k, (mode, run) in enumerate(pair):
+        if not run.ok:
+            checks += in_mode([run_failed(NAME, run, label)], mode)
+            continue
+        outdir = ctx.figure_dir(NAME) / ("quick" if ctx.quick else "full") if k == 0 else run.dir / "plots"
+        checks += in_mode(_run_checks(ctx, label, run, outdir, lines), mode)
+        if k == 0:
+            figures += [(outdir / name, caption) for name, caption in CAPTIONS.items() if (outdir / name).is_file()]
 
     if not ctx.quick:  # the interface particles on and off, coarse: reported
         lines.append("\n")
@@ -77,6 +64,29 @@ def validate(ctx):
                              reason=why, reference="the gas–water boundary through the interface markers", fmt="g")]
     ctx.results_path(NAME, "results.txt").write_text("".join(lines))
     return checks, figures
+
+
+def _run_checks(ctx, label, run, outdir, lines):
+    """plot_sep.py's checks of one run (its figures and sep_checks.json into outdir), the
+    mixing and the energy balance."""
+    lines.append(f"-- {run.name}, {run.mode} steps\n")
+    if ctx.plot("sep_cylinder/plot_sep.py", [run.dir, "-o", outdir], None, lines) is None:
+        return []
+    m = json.loads((outdir / "sep_checks.json").read_text())
+    checks = _plot_sep_checks(label, m, ctx.quick) + _mixing_checks(label, run, ctx.quick)
+    s = summary(run)
+    conservative = s.get("formulation") in ("conservative", "mls_conservative")
+    checks.append(Check(NAME, label, "energy balance error", s["conservation"]["energy_balance_error"], "", "|·| ≤",
+                        1e-3 if conservative else 0.01,
+                        "the case's conservative MLS form conserves Σ m (e + v²/2) pair by pair, the chemical energy "
+                        "included; the mirrors' and the interface repulsion's work is W, the pressure floor acts "
+                        "only through p: what is left is the time integration across the burn front, bound 1e-3 as "
+                        "in the TNT slab (test_sep_cylinder.cpp)" if conservative else
+                        "a validation allows the MLS form 1 % (the accuracy asked of the other answers; no test "
+                        "sets a bound here)", "conservation of energy, the chemical energy e0 included; "
+                        "(E − E0 − W)/max(|E0|, |E|, |W|) from summary.json", fmt=".2e", bfmt=".0e",
+                        known="" if conservative else PAPER_MLS_KNOWN))
+    return checks
 
 
 def _plot_sep_checks(label, m, quick):

@@ -1,7 +1,7 @@
 """The paper's TNT slab: the checks of `undex validate` (bounds and reasons from
 tests/validation/test_tnt_slab.cpp and the issue's 1 % on the detonation speed; the
 measuring is validation/tnt_slab/plot_tnt.py --json)."""
-from harness import PAPER_MLS_KNOWN, Check, relative, run_failed
+from harness import PAPER_MLS_KNOWN, Check, in_mode, relative, run_failed
 
 NAME = "tnt_slab"
 TITLE = "TNT slab (paper Figs. 3–4)"
@@ -48,34 +48,43 @@ def validate(ctx):
     checks, figures, lines = [], [], []
     figdir = ctx.figure_dir(NAME)
     for f, ns in series.items():
-        done = []
+        done = {}  # per run of the pair (0: the case's time-stepping mode, 1: the other), [(n, run, m)]
         for n in ns:
             dx = 0.1 / n
             gauge = f'gauges=[{{name="wall", position=[{0.1 - 0.5 * dx!r}]}}]'  # the last particle's place
-            run = ctx.run(f"tnt_{f}_{n}", "tnt_slab.toml",
-                          [f"particles.dx={dx!r}", f"solver.formulation={f}", gauge, "output.gauge_interval=0"])
-            label = f"{f} N = {n}"
-            if not run.ok:
-                checks.append(run_failed(NAME, run, label))
-                continue
-            png = figdir / f"tnt_{f}_{n}.png" if n == 1000 else run.dir / "tnt.png"
-            out = []
-            m = ctx.plot("tnt_slab/plot_tnt.py", [run.dir, "-o", png], run.dir / "tnt.json", out)
-            lines.append(f"-- {f} N = {n}\n" + "".join(ln + "\n" for ln in "".join(out).splitlines()
-                                                        if "12.0 us" in ln or "16.0 us" in ln or "plateau" in ln))
-            if m is None:
-                continue
-            if n == 1000:
-                figures.append((png, f"TNT slab, {f}, N = 1000: pressure every 2 µs (dotted: exact Taylor wave)"))
-            done.append((n, run, m))
-            checks += _run_checks(f, n, m)
-        checks += _series_checks(f, done)
-        if len(done) > 1:
+            name = f"tnt_{f}_{n}"
+            sets = [f"particles.dx={dx!r}", f"solver.formulation={f}", gauge, "output.gauge_interval=0"]
+            # the mls_conservative series in both modes (Context.run_modes), the others in the case's
+            pair = ctx.run_modes(NAME, name, "tnt_slab.toml", sets) if f == "mls_conservative" else \
+                [(None, ctx.run(name, "tnt_slab.toml", sets))]
+            for k, (mode, run) in enumerate(pair):
+                mode = mode or run.mode
+                label = f"{f} N = {n}"
+                if not run.ok:
+                    checks += in_mode([run_failed(NAME, run, label)], mode)
+                    continue
+                shown = n == 1000 and k == 0  # the report's figure; the other mode's stays beside its run
+                png = figdir / f"tnt_{f}_{n}.png" if shown else run.dir / "tnt.png"
+                out = []
+                m = ctx.plot("tnt_slab/plot_tnt.py", [run.dir, "-o", png], run.dir / "tnt.json", out)
+                lines.append(f"-- {f} N = {n}, {mode} steps\n" +
+                             "".join(ln + "\n" for ln in "".join(out).splitlines()
+                                     if "12.0 us" in ln or "16.0 us" in ln or "plateau" in ln))
+                if m is None:
+                    continue
+                if shown:
+                    figures.append((png, f"TNT slab, {f}, N = 1000: pressure every 2 µs (dotted: exact Taylor wave)"))
+                done.setdefault(k, []).append((n, run, m))
+                checks += in_mode(_run_checks(f, n, m), mode)
+        for series_runs in done.values():
+            checks += in_mode(_series_checks(f, series_runs), series_runs[0][1].mode)
+        primary = done.get(0, [])
+        if len(primary) > 1:
             png = figdir / f"tnt_{f}_resolution.png"
-            if ctx.plot("tnt_slab/plot_tnt.py", [*[r.dir for _, r, _ in done], "--times", "4e-6,8e-6,12e-6",
+            if ctx.plot("tnt_slab/plot_tnt.py", [*[r.dir for _, r, _ in primary], "--times", "4e-6,8e-6,12e-6",
                                                  "-o", png]) is not None:
-                figures.append((png, f"TNT slab, {f}: resolution N = {', '.join(str(n) for n, _, _ in done)} at 4, 8, "
-                                     "12 µs (the paper's Fig. 4)"))
+                figures.append((png, f"TNT slab, {f}: resolution N = {', '.join(str(n) for n, _, _ in primary)} at 4, "
+                                     "8, 12 µs (the paper's Fig. 4)"))
     ctx.results_path(NAME, "results.txt").write_text("".join(lines))
     return checks, figures
 

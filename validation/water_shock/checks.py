@@ -1,6 +1,6 @@
 """The planar water shock: the checks of `undex validate` (bounds and reasons from
 tests/validation/test_water_shock.cpp; the measuring is plot_water_shock.py --json)."""
-from harness import PAPER_MLS_KNOWN, Check, relative, run_failed
+from harness import PAPER_MLS_KNOWN, Check, in_mode, relative, run_failed
 
 NAME = "water_shock"
 TITLE = "Planar water shock"
@@ -23,28 +23,41 @@ CONS = {"conservative": (CONS_WHY, "within 0.25 %", "within 0.06 %"),
 
 
 def validate(ctx):
-    checks, runs = [], []
+    """Every run in the case's time-stepping mode; the mls_conservative ones also in the other
+    (Context.run_modes), measured apart so that the figure stays the primary runs'."""
+    checks, primary, second = [], [], []
     dx = 2e-4 if ctx.quick else 1e-4
     for f in ("mls", "conservative", "mls_conservative"):
         for up in (200, 500, 1000):
-            run = ctx.run(f"water_shock_{up}_{f}", "water_shock.toml",
-                          [f"boundaries.xmin.velocity={up}", f"particles.dx={dx!r}", f"solver.formulation={f}"])
-            if run.ok:
-                runs.append(run)
-            else:
-                checks.append(run_failed(NAME, run, f"u_p = {up} m/s, {f}"))
-    if not runs:
-        return checks, []
+            name = f"water_shock_{up}_{f}"
+            sets = [f"boundaries.xmin.velocity={up}", f"particles.dx={dx!r}", f"solver.formulation={f}"]
+            pair = ctx.run_modes(NAME, name, "water_shock.toml", sets) if f == "mls_conservative" else \
+                [(None, ctx.run(name, "water_shock.toml", sets))]
+            for k, (mode, run) in enumerate(pair):
+                if run.ok:
+                    (primary if k == 0 else second).append(run)
+                else:
+                    checks += in_mode([run_failed(NAME, run, f"u_p = {up} m/s, {f}")], mode or run.mode)
     png = ctx.figure_dir(NAME) / "water_shock.png"
     lines = []
-    m = ctx.plot("water_shock/plot_water_shock.py", [*[r.dir for r in runs], "-o", png],
-                 ctx.run_root / "water_shock.json", lines)
+    figures = []
+    if primary:
+        lines.append(f"-- {primary[0].mode} steps:\n")
+        m = ctx.plot("water_shock/plot_water_shock.py", [*[r.dir for r in primary], "-o", png],
+                     ctx.run_root / "water_shock.json", lines)
+        if m is not None:
+            checks += [c for run, r in zip(primary, m["runs"]) for c in in_mode(_checks(r), run.mode)]
+            figures.append((png, "Piston into water: pressure at 10 µs, three formulations, against the exact "
+                                 "shock (dotted)"))
+    if second:  # the other mode: measured the same way, its figure beside the runs
+        lines.append(f"-- {second[0].mode} steps:\n")
+        m = ctx.plot("water_shock/plot_water_shock.py", [*[r.dir for r in second], "-o",
+                     ctx.run_root / f"water_shock_{second[0].mode}.png"],
+                     ctx.run_root / f"water_shock_{second[0].mode}.json", lines)
+        if m is not None:
+            checks += [c for run, r in zip(second, m["runs"]) for c in in_mode(_checks(r), run.mode)]
     ctx.results_path(NAME, "results.txt").write_text("".join(lines))
-    if m is None:
-        return checks, []
-    for r in m["runs"]:
-        checks += _checks(r)
-    return checks, [(png, "Piston into water: pressure at 10 µs, three formulations, against the exact shock (dotted)")]
+    return checks, figures
 
 
 def _checks(r):
