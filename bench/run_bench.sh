@@ -70,18 +70,19 @@ if [[ ${BENCH_E2E:-1} != 0 ]]; then
   # 1 and 2 threads back to back, so that both see the same machine. The TNT slab (N = 1000,
   # about a second) is repeated; its loops are below the parallel threshold (2048 particles,
   # src/core/parallel.hpp), so it runs serially on either count.
-  for t in 1 2; do e2e tnt_slab "$t" 3 cases/tnt_slab.toml particles.dx=1e-4; done
+  # The rows without _ind use global steps (the explosive cases' own is individual).
+  for t in 1 2; do e2e tnt_slab "$t" 3 cases/tnt_slab.toml particles.dx=1e-4 solver.time_stepping=global; done
   # The SEP case in its own formulation (conservative MLS) and in the paper's MLS form.
-  for t in 1 2; do e2e sep_coarse "$t" 1 cases/sep_cylinder.toml particles.dx=1e-3; done
-  e2e sep_coarse_mls 2 1 cases/sep_cylinder.toml particles.dx=1e-3 solver.formulation=mls
+  for t in 1 2; do e2e sep_coarse "$t" 1 cases/sep_cylinder.toml particles.dx=1e-3 solver.time_stepping=global; done
+  e2e sep_coarse_mls 2 1 cases/sep_cylinder.toml particles.dx=1e-3 solver.formulation=mls solver.time_stepping=global
   # Individual (block) time steps against the global step, on the same cases.
   for t in 1 2; do e2e sep_coarse_ind "$t" 1 cases/sep_cylinder.toml particles.dx=1e-3 solver.time_stepping=individual; done
   for m in global individual; do
     e2e "tnt_charge$([[ $m == individual ]] && echo _ind)" 2 1 cases/tnt_charge_in_water.toml solver.time_stepping=$m
   done
   if [[ $quick != 1 ]]; then
-    for t in 1 2; do e2e sep_full "$t" 1 cases/sep_cylinder.toml; done  # its own dx = 0.5 mm
-    e2e sep_full_mls 2 1 cases/sep_cylinder.toml solver.formulation=mls
+    for t in 1 2; do e2e sep_full "$t" 1 cases/sep_cylinder.toml solver.time_stepping=global; done  # its own dx = 0.5 mm
+    e2e sep_full_mls 2 1 cases/sep_cylinder.toml solver.formulation=mls solver.time_stepping=global
     for t in 1 2; do e2e sep_full_ind "$t" 1 cases/sep_cylinder.toml solver.time_stepping=individual; done
   fi
 fi
