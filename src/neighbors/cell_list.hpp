@@ -120,29 +120,64 @@ class CellList {
     for (std::size_t i = 0; i < n_; ++i) out[i] = nearMax[cellOf_[i]];
   }
 
-  /// The binned particles of every cell that meets the ball of radius `radius` + a cell
-  /// diagonal about the centre of a cell holding one of `seeds`: a superset of the
-  /// particles within `radius` of a seed, in cell order (e.g. every particle whose MLS
-  /// rows an active particle reads). `seedCells` and `nearCells` are scratch; nothing is
-  /// allocated once the vectors have grown.
-  void particlesNear(std::span<const Index> seeds, double radius, std::vector<Index>& out,
-                     std::vector<std::uint8_t>& seedCells, std::vector<std::uint8_t>& nearCells) const {
+  /// maxNearby for the binned particles `only`: out[i] is set for i in `only` (out grows to
+  /// the binned count; its other entries are left as they were), and the neighbourhood
+  /// maximum is taken only for the cells holding one of them, so the cost follows `only`
+  /// rather than every cell. The same values as maxNearby where set. `cellMax`, `nearMax`
+  /// and `cells` are scratch (no allocation once grown).
+  void maxNearbyOf(std::span<const Index> only, const std::vector<double>& values, double radius,
+                   std::vector<double>& out, std::vector<double>& cellMax, std::vector<double>& nearMax,
+                   std::vector<Index>& cells) const {
     const std::size_t nCells = cellStart_.size() - 1;
-    seedCells.assign(nCells, 0);
-    for (const Index i : seeds) seedCells[cellOf_[i]] = 1;
-    nearCells.assign(nCells, 0);
-    // Half a diagonal from each centre to the farthest point of its cell.
-    const double reach = radius + std::sqrt(static_cast<double>(D)) * cell_;
-    const auto lc = static_cast<long>(nCells);
+    cellMax.assign(nCells, 0.0);
+    for (std::size_t i = 0; i < n_; ++i) cellMax[cellOf_[i]] = std::max(cellMax[cellOf_[i]], values[i]);
+    nearMax.assign(nCells, -1.0);  // −1: not taken (values are ≥ 0 where they are used: h)
+    cells.clear();
+    for (const Index i : only)
+      if (nearMax[cellOf_[i]] < 0.0) {
+        nearMax[cellOf_[i]] = 0.0;
+        cells.push_back(cellOf_[i]);
+      }
+    const double reach = radius + 0.5 * std::sqrt(static_cast<double>(D)) * cell_;
+    const auto lc = static_cast<long>(cells.size());
 #pragma omp parallel for schedule(static) if (lc > kParallelThreshold)
-    for (long c = 0; c < lc; ++c) {
-      if (cellStart_[static_cast<std::size_t>(c) + 1] == cellStart_[static_cast<std::size_t>(c)]) continue;  // empty
-      bool near = false;
+    for (long s = 0; s < lc; ++s) {
+      const long c = cells[static_cast<std::size_t>(s)];
+      double m = 0.0;
       forEachCellRun(cellCentre(c), reach, [&](long c0, long c1) {
-        for (long d = c0; !near && d <= c1; ++d) near = seedCells[static_cast<std::size_t>(d)] != 0;
+        for (long d = c0; d <= c1; ++d) m = std::max(m, cellMax[static_cast<std::size_t>(d)]);
       });
-      nearCells[static_cast<std::size_t>(c)] = near ? 1 : 0;
+      nearMax[static_cast<std::size_t>(c)] = m;
     }
+    if (out.size() < n_) out.resize(n_);
+    for (const Index i : only) out[i] = nearMax[cellOf_[i]];
+  }
+
+  /// The binned particles of every cell that meets the ball of radius scale · radiusOf[i] + a
+  /// cell diagonal about the centre of the cell of each seed i (the largest radius of the seeds
+  /// of a cell for all of them): a superset of the particles within radiusOf[i] of seed i,
+  /// in cell order (radiusOf is read for the seeds only). Each seed reaches only as far as its own radius, so a few seeds with a
+  /// long reach (the expanded products) do not widen the others'. The cells are marked
+  /// from the seeds' cells, serially: the cost follows the seeds. `seedRadius`, `seedCells`
+  /// and `nearCells` are scratch; nothing is allocated once the vectors have grown.
+  void particlesNear(std::span<const Index> seeds, const std::vector<double>& radiusOf, double scale,
+                     std::vector<Index>& out,
+                     std::vector<double>& seedRadius, std::vector<Index>& seedCells,
+                     std::vector<std::uint8_t>& nearCells) const {
+    const std::size_t nCells = cellStart_.size() - 1;
+    seedRadius.assign(nCells, -1.0);
+    seedCells.clear();
+    for (const Index i : seeds) {
+      double& r = seedRadius[cellOf_[i]];
+      if (r < 0.0) seedCells.push_back(cellOf_[i]);
+      r = std::max(r, scale * radiusOf[i]);
+    }
+    nearCells.assign(nCells, 0);
+    const double diagonal = std::sqrt(static_cast<double>(D)) * cell_;
+    for (const Index c : seedCells)
+      forEachCellRun(cellCentre(c), seedRadius[c] + diagonal, [&](long c0, long c1) {
+        std::fill(nearCells.begin() + c0, nearCells.begin() + c1 + 1, std::uint8_t{1});
+      });
     out.clear();
     for (std::size_t c = 0; c < nCells; ++c)
       if (nearCells[c] != 0) out.insert(out.end(), order_.begin() + cellStart_[c], order_.begin() + cellStart_[c + 1]);

@@ -7,7 +7,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <span>
 #include <vector>
+
+#include <omp.h>
 
 #include "core/parallel.hpp"
 #include "core/particles.hpp"
@@ -60,11 +63,26 @@ class ConservativeMlsRhs {
   /// and a compressing h shrinks at the full rate from floor + kSamplingBand up.
   static constexpr double kSamplingScale = 1.6, kSamplingBand = 0.1;
 
-  /// The largest h within 2 h_max of each binned particle, as the last compute() found it.
+  /// The largest h within 2 h_max of each binned particle, as the last compute() found it
+  /// (for the particles it updated: with only some active, the others' entries are stale).
   const std::vector<double>& nearbyH() const { return hNear_; }
 
   /// Take the general (one pair at a time) path for every particle: for the tests.
   void useGeneralPathOnly(bool on) { generalOnly_ = on; }
+
+  /// Keep each active particle's real neighbours
+  /// j ≠ i with |x_ij| < 2 max(h_i, h_j) as its second pass finds them (the time-step
+  /// limiter's neighbours: Simulation::limitSteps reads them instead of searching again).
+  void recordNeighbours(bool on) { record_ = on; }
+  /// The last compute() kept the neighbours, of this many active particles.
+  bool neighboursRecorded() const { return recorded_; }
+  std::size_t recordedCount() const { return recorded_ ? kept_.size() : 0; }
+  /// The neighbours kept for the a-th active particle of the last compute(), in the order
+  /// its pass met them.
+  std::span<const std::uint32_t> neighbours(std::size_t a) const {
+    const Kept& k = kept_[a];
+    return {lists_[k.thread].data() + k.offset, k.count};
+  }
 
   /// The right-hand side of the real particles in `active` (all by default). Pass 1 then
   /// covers only the particles (mirrors too) within 2 h_near of an active one: those whose
@@ -79,16 +97,19 @@ class ConservativeMlsRhs {
     std::size_t fallbacks = 0, pairs = 0;
     // The largest h each particle can meet within 2 h_max: its pairs reach no further than
     // 2 max(h_i, that), which keeps the water's sweeps small beside the expanded products.
-    cells.maxNearby(P.h, cells.defaultRadius(), hNear_, cellMax_, nearMax_);
+    if (active.all)
+      cells.maxNearby(P.h, cells.defaultRadius(), hNear_, cellMax_, nearMax_);
+    else  // only the active particles' reach is read
+      cells.maxNearbyOf(active.list, P.h, cells.defaultRadius(), hNear_, cellMax_, nearMax_, activeCells_);
     if (active.all) {
       const auto ln = static_cast<long>(n);
 #pragma omp parallel for schedule(dynamic, 256) if (ln > kParallelThreshold)
       for (long k = 0; k < ln; ++k) gradientRowsOf(P, cells, opt, static_cast<std::size_t>(k));
       anyIll_ = std::find(ill_.begin(), ill_.end(), std::uint8_t{1}) != ill_.end();
     } else {
-      double reach = 0.0;
-      for (const std::uint32_t i : active.list) reach = std::max(reach, CubicSpline<D>::kSupport * hNear_[i]);
-      cells.particlesNear(active.list, reach, rowsOf_, seedCells_, nearCells_);
+      // Active i reads the rows of its pairs, all within 2 hNear_i of it.
+      cells.particlesNear(active.list, hNear_, CubicSpline<D>::kSupport, rowsOf_, seedRadius_, activeCells_,
+                          nearCells_);
       const auto ln = static_cast<long>(rowsOf_.size());
       std::uint8_t any = 0;
 #pragma omp parallel for schedule(dynamic, 256) reduction(max : any) if (ln > kParallelThreshold)
@@ -101,10 +122,20 @@ class ConservativeMlsRhs {
     }
     const ViscosityPairs visc(opt.viscosity);
     const auto nActive = static_cast<long>(active.size(P.nReal));
+    recorded_ = record_;
+    if (recorded_) {
+      lists_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+      for (auto& l : lists_) l.clear();
+      kept_.resize(static_cast<std::size_t>(nActive));
+    }
 #pragma omp parallel for schedule(dynamic, 256) reduction(+ : pairs, fallbacks) if (nActive > kParallelThreshold)
     for (long a = 0; a < nActive; ++a) {
       const std::size_t i = active(static_cast<std::size_t>(a));
-      pairs += pairSums(P, cells, opt, visc, i);
+      const auto thread = static_cast<std::size_t>(omp_get_thread_num());
+      std::vector<std::uint32_t>* keep = recorded_ ? &lists_[thread] : nullptr;
+      const std::size_t offset = keep ? keep->size() : 0;
+      pairs += pairSums(P, cells, opt, visc, i, keep);
+      if (keep) kept_[static_cast<std::size_t>(a)] = {thread, offset, keep->size() - offset};
       fallbacks += P.fallback[i];
     }
     return RhsStats{pairs, fallbacks};
@@ -172,8 +203,9 @@ class ConservativeMlsRhs {
   /// Pass 2 for real particle i: the candidates within 2 hNear_i cached on the stack and
   /// summed by one flat loop; a particle with too many candidates, or a neighbour on the
   /// kernel-gradient fallback, takes the general path.
+  /// `keep`, if given, gets i's neighbours (recordNeighbours).
   std::size_t pairSums(Particles<D>& P, const CellList<D>& cells, const RhsOptions& opt, const ViscosityPairs& visc,
-                       std::size_t i) const {
+                       std::size_t i, std::vector<std::uint32_t>* keep) const {
     using Kernel = CubicSpline<D>;
     const Vec<D> xi = P.position(i);
     const double reach = Kernel::kSupport * hNear_[i];
@@ -183,7 +215,16 @@ class ConservativeMlsRhs {
     });
     bool simple = !generalOnly_ && !nb.overflow && ill_[i] == 0;
     for (int c = 0; simple && anyIll_ && c < nb.count; ++c) simple = ill_[nb.j[c]] == 0;
-    if (!simple) return pairSumsGeneral(P, cells, opt, visc, i);
+    if (!simple) return pairSumsGeneral(P, cells, opt, visc, i, keep);
+    if (keep) {
+      const double hi = P.h[i];
+      for (int c = 0; c < nb.count; ++c) {
+        const std::uint32_t j = nb.j[c];
+        if (j >= P.nReal || j == i) continue;
+        const double pairReach = Kernel::kSupport * std::max(hi, P.h[j]);
+        if (nb.r2[c] < pairReach * pairReach) keep->push_back(j);
+      }
+    }
     return pairSumsCached(P, opt, visc, i, nb);
   }
 
@@ -318,7 +359,7 @@ class ConservativeMlsRhs {
 
   /// Pass 2, the general path: every candidate swept again, shape gradients one by one.
   std::size_t pairSumsGeneral(Particles<D>& P, const CellList<D>& cells, const RhsOptions& opt,
-                              const ViscosityPairs& visc, std::size_t i) const {
+                              const ViscosityPairs& visc, std::size_t i, std::vector<std::uint32_t>* keep = nullptr) const {
     using Kernel = CubicSpline<D>;
     const Vec<D> xi = P.position(i);
     const Vec<D> vi = P.velocity(i);
@@ -342,6 +383,7 @@ class ConservativeMlsRhs {
       const double r2 = norm2(s);
       const double reach = kSupp * std::max(hi, P.h[j]);
       if (r2 >= reach * reach) return;
+      if (keep && j < nReal) keep->push_back(j);
       const double r = std::sqrt(r2);
       ++pairs;
       const Vec<D> gi = shapeGradient(P, i, j, s, r);
@@ -368,8 +410,16 @@ class ConservativeMlsRhs {
   std::vector<double> hNear_;          ///< the largest h within 2 h_max of each particle
   std::vector<double> cellMax_, nearMax_;  ///< scratch of CellList::maxNearby
   std::vector<std::uint32_t> rowsOf_;      ///< pass 1's particles when only some are active
-  std::vector<std::uint8_t> seedCells_, nearCells_;  ///< scratch of CellList::particlesNear
+  std::vector<std::uint8_t> nearCells_;    ///< scratch of CellList::particlesNear
+  std::vector<double> seedRadius_;         ///< scratch of CellList::particlesNear
+  std::vector<std::uint32_t> activeCells_;  ///< scratch of CellList::maxNearbyOf and particlesNear
   bool anyIll_ = false;  ///< some particle is on the fallback (else no neighbour needs checking)
+  bool record_ = false, recorded_ = false;  ///< recordNeighbours; the last compute() did
+  struct Kept {
+    std::size_t thread, offset, count;
+  };
+  std::vector<std::vector<std::uint32_t>> lists_;  ///< the kept neighbours, one list per thread
+  std::vector<Kept> kept_;                         ///< where each active particle's are
   bool generalOnly_ = false;
 };
 

@@ -180,6 +180,7 @@ class Simulation {
   /// case determines stays, the rest is replaced. Throws std::invalid_argument when the
   /// state does not fit the case (particle, marker or cut-out counts, ids, masses, materials).
   void restore(State s) {
+    listsFresh_ = false;
     const Particles<D>& Q = s.particles;
     auto mismatch = [](const std::string& what) { throw std::invalid_argument("it does not fit its case: " + what); };
     if (Q.nReal != P_.nReal) mismatch(fmt::format("{} real particles, the case makes {}", Q.nReal, P_.nReal));
@@ -253,6 +254,7 @@ class Simulation {
   /// when its step ends, every other particle drifted to that time.
   double stepIndividual(double tTarget) {
     if ((counters_.syncSteps + 1) % kSortInterval == 0) sortByCell();
+    conservativeMls_.recordNeighbours(case_.solver.limiterRatio != 0);  // the limiter's neighbours
     const std::size_t n = P_.nReal;
     ownStep_.resize(n);
     length_.resize(n);
@@ -353,9 +355,12 @@ class Simulation {
   /// the active one's is woken, its step cut to end when the active one's does
   /// (BlockSteps::shorten; SWIFT's time-step limiter). Neighbours are the pairs of the
   /// right-hand side, |x_ij| < 2 max(h_i, h_j): a compressed particle behind a shock has
-  /// the uncompressed one ahead in the latter's support only. Gathers only: each active particle
-  /// writes its own length, and the wake-ups are collected per thread and applied, the
-  /// earliest per particle, in memory order.
+  /// the uncompressed one ahead in the latter's support only. In `mls_conservative` they are
+  /// the pairs its second pass has just found for these particles (h before the closing
+  /// kick; ConservativeMlsRhs::recordNeighbours), unless the particles were re-sorted since
+  /// (the first limiting of a big step after a sort): then a sweep of the cells.
+  /// Gathers only: each active particle writes its own length, and the wake-ups are
+  /// collected per thread and applied, the earliest per particle, in memory order.
   void limitSteps(ActiveSpan active) {
     const std::int64_t ratio = case_.solver.limiterRatio;
     if (ratio == 0) return;
@@ -367,20 +372,46 @@ class Simulation {
     limited_.resize(nReal);
     wakes_.resize(static_cast<std::size_t>(omp_get_max_threads()));
     for (auto& w : wakes_) w.clear();
-    // The largest h each particle can meet: its pairs reach no further than 2 max(h_i, that)
-    // (the conservative MLS pass has just found it for the same cells).
-    const bool fresh = case_.solver.formulation == Formulation::MlsConservative && !active.all;
-    if (!fresh) cells_.maxNearby(P_.h, cells_.defaultRadius(), hNear_, cellMax_, nearMax_);
-    const std::vector<double>& hNear = fresh ? conservativeMls_.nearbyH() : hNear_;
     const auto na = static_cast<long>(active.size(nReal));
+    // What one neighbour j of active i (length len) asks: i steps at most ratioI times
+    // longer than j, and j, if not due, is woken when its step is more than its own ratio
+    // times len.
+    auto meet = [&](std::uint32_t j, std::int64_t len, std::int64_t& shortest, std::vector<Wake>& wakes) {
+      const bool due = blocks_.due(j);
+      const std::int64_t lenJ = due ? length_[j] : blocks_.end(j) - blocks_.begin(j);
+      shortest = std::min(shortest, lenJ);
+      if (!due && lenJ > limiterRatioOf(j, ratio) * len && blocks_.end(j) > now + len) wakes.push_back({j, now + len});
+    };
+    auto limitOne = [&](long a, std::int64_t shortest) {
+      const std::size_t i = active(static_cast<std::size_t>(a));
+      const std::int64_t len = length_[i];
+      limited_[i] = shortest == std::numeric_limits<std::int64_t>::max()
+                        ? len
+                        : BlockSteps<D>::alignedLength(std::min(len, limiterRatioOf(i, ratio) * shortest), now);
+    };
+    if (listsFresh_ && conservativeMls_.recordedCount() == static_cast<std::size_t>(na)) {
+      // The pairs the conservative MLS pass has just found for these particles.
+#pragma omp parallel for schedule(dynamic, 256) if (na > kParallelThreshold)
+      for (long a = 0; a < na; ++a) {
+        const std::size_t i = active(static_cast<std::size_t>(a));
+        std::int64_t shortest = std::numeric_limits<std::int64_t>::max();
+        auto& wakes = wakes_[static_cast<std::size_t>(omp_get_thread_num())];
+        for (const std::uint32_t j : conservativeMls_.neighbours(static_cast<std::size_t>(a)))
+          meet(j, length_[i], shortest, wakes);
+        limitOne(a, shortest);
+      }
+      applyLimits(active, na);
+      return;
+    }
+    // Otherwise sweep the cells. The largest h each particle can meet: its pairs reach no
+    // further than 2 max(h_i, that).
+    cells_.maxNearby(P_.h, cells_.defaultRadius(), hNear_, cellMax_, nearMax_);
 #pragma omp parallel for schedule(dynamic, 256) if (na > kParallelThreshold)
     for (long a = 0; a < na; ++a) {
       const std::size_t i = active(static_cast<std::size_t>(a));
       const Vec<D> xi = P_.position(i);
       const double hi = P_.h[i];
-      const double sweep = CubicSpline<D>::kSupport * std::max(hi, hNear[i]);
-      const std::int64_t len = length_[i];
-      const std::int64_t ratioI = limiterRatioOf(i, ratio);
+      const double sweep = CubicSpline<D>::kSupport * std::max(hi, hNear_[i]);
       std::int64_t shortest = std::numeric_limits<std::int64_t>::max();
       auto& wakes = wakes_[static_cast<std::size_t>(omp_get_thread_num())];
       const std::uint32_t* order = cells_.order().data();
@@ -397,24 +428,23 @@ class Simulation {
           if (j >= nReal || j == i) continue;
           const double reach = CubicSpline<D>::kSupport * std::max(hi, P_.h[j]);
           if (r2 >= reach * reach) continue;
-          const bool due = blocks_.due(j);
-          const std::int64_t lenJ = due ? length_[j] : blocks_.end(j) - blocks_.begin(j);
-          shortest = std::min(shortest, lenJ);
-          if (!due && lenJ > limiterRatioOf(j, ratio) * len && blocks_.end(j) > now + len)
-            wakes.push_back({j, now + len});
+          meet(j, length_[i], shortest, wakes);
         }
       });
-      limited_[i] = shortest == std::numeric_limits<std::int64_t>::max()
-                        ? len
-                        : BlockSteps<D>::alignedLength(std::min(len, ratioI * shortest), now);
+      limitOne(a, shortest);
     }
+    applyLimits(active, na);
+  }
+
+  /// The limited lengths of `active` (the first na) and the wake-ups limitSteps collected:
+  /// the earliest wake-up of each particle, then each applied once, so the same bits
+  /// whatever the thread count.
+  void applyLimits(ActiveSpan active, long na) {
     for (long a = 0; a < na; ++a) {
       const std::size_t i = active(static_cast<std::size_t>(a));
       length_[i] = limited_[i];
     }
-    // The earliest wake-up of each particle, then each applied once: the same bits
-    // whatever the thread count.
-    wakeAt_.resize(nReal, std::numeric_limits<std::int64_t>::max());
+    wakeAt_.resize(P_.nReal, std::numeric_limits<std::int64_t>::max());
     for (const auto& list : wakes_)
       for (const Wake& w : list) wakeAt_[w.j] = std::min(wakeAt_[w.j], w.end);
     for (const auto& list : wakes_)
@@ -556,6 +586,7 @@ class Simulation {
       case Formulation::Conservative: st = computeRhsConservative(P_, cells_, opt_, active); break;
       case Formulation::MlsConservative: st = conservativeMls_.compute(P_, cells_, opt_, active); break;
     }
+    listsFresh_ = case_.solver.formulation == Formulation::MlsConservative && conservativeMls_.neighboursRecorded();
     counters_.pairs += st.pairs;
     counters_.fallbacks += st.fallbacks;
     if (!layer_.empty()) layer_.addForce(P_, active);
@@ -578,6 +609,7 @@ class Simulation {
 
   /// Re-order the real particles by cell so that neighbours sit close in memory.
   void sortByCell() {
+    listsFresh_ = false;  // the kept neighbour lists hold the old indices
     const std::size_t n = P_.nReal;
     P_.resizeState(n);
     binParticles(n, smoothingLengthRange());
@@ -640,6 +672,7 @@ class Simulation {
   Particles<D> P_;
   CellList<D> cells_;
   ConservativeMlsRhs<D> conservativeMls_;  ///< its scratch (gradient rows per particle)
+  bool listsFresh_ = false;  ///< its kept neighbour lists are of the current particles and positions
   std::vector<double> sortScratch_;  ///< sortByCell's buffers (derived, not state)
   std::vector<std::uint32_t> sortOrder_;
   std::vector<std::uint64_t> sortKeys_;

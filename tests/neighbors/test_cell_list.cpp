@@ -194,6 +194,65 @@ TYPED_TEST(CellListRandom, VariableRadiiMatchBruteForce) {
   }
 }
 
+TYPED_TEST(CellListRandom, MaxNearbyOfSomeEqualsMaxNearbyOfAll) {
+  // The restricted form gives the same bound as the full one for the particles it is asked
+  // about, and leaves the others alone.
+  constexpr int D = TypeParam::value;
+  const std::size_t n = 800;
+  const Coords<D> x = randomCloud<D>(n, 0, 11u);
+  std::mt19937_64 rng(12u);
+  std::uniform_real_distribution<double> hOf(0.01, 0.04);
+  std::vector<double> h(n);
+  for (double& v : h) v = hOf(rng);
+  CellList<D> cl;
+  cl.build(x, n, 0.03);
+  std::vector<double> all, some(n, -7.0), cellMax, nearMax;
+  std::vector<std::uint32_t> cells, seeds;
+  cl.maxNearby(h, 0.08, all, cellMax, nearMax);
+  for (std::uint32_t i = 0; i < n; i += 7) seeds.push_back(i);
+  cl.maxNearbyOf(seeds, h, 0.08, some, cellMax, nearMax, cells);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (i % 7 == 0)
+      EXPECT_EQ(some[i], all[i]) << i;
+    else
+      EXPECT_EQ(some[i], -7.0) << i;
+  }
+}
+
+TYPED_TEST(CellListRandom, ParticlesNearHoldsEverySeedsOwnBall) {
+  // Every particle within radiusOf[s] of a seed s is listed, once, and a seed with a small
+  // radius does not list the far side of the cloud.
+  constexpr int D = TypeParam::value;
+  const std::size_t n = 800;
+  const Coords<D> x = randomCloud<D>(n, 0, 21u);
+  CellList<D> cl;
+  cl.build(x, n, 0.02);
+  std::vector<double> radius(n, 0.0);
+  const std::vector<std::uint32_t> seeds{3, 50, 400};
+  radius[3] = 0.1;
+  radius[50] = 0.05;
+  radius[400] = 0.01;
+  std::vector<std::uint32_t> out, cells;
+  std::vector<double> seedRadius;
+  std::vector<std::uint8_t> near;
+  cl.particlesNear(seeds, radius, 2.0, out, seedRadius, cells, near);
+  std::vector<std::uint8_t> listed(n, 0);
+  for (const std::uint32_t j : out) {
+    ASSERT_LT(j, n);
+    EXPECT_EQ(listed[j], 0) << "listed twice: " << j;
+    listed[j] = 1;
+  }
+  std::size_t inside = 0;
+  for (const std::uint32_t s : seeds)
+    for (std::uint32_t j = 0; j < n; ++j)
+      if (norm2(pointOf<D>(x, j) - pointOf<D>(x, s)) < 4.0 * radius[s] * radius[s]) {
+        EXPECT_EQ(listed[j], 1) << "seed " << s << " misses " << j;
+        ++inside;
+      }
+  EXPECT_GT(inside, 3u);
+  EXPECT_LT(out.size(), n) << "the seeds' balls do not cover the unit cloud";
+}
+
 TEST(CellList, OrderIsByCellThenIndex1D) {
   // Cells of 0.1 from x = 0: cell(0.95) = 9, cell(0.05) = 0, cell(0.55) = 5,
   // cell(0.15) = 1, cell(0.0) = 0. Counting sort, stable in index: 1, 4 | 3 | 2 | 0.
