@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   std::string outDir;
   int threads = 0;
   bool quiet = false;
+  bool overwrite = false;
   std::string restartPath;
 
   auto* run = app.add_subcommand("run", "Run a case file, or continue a run from its checkpoint");
@@ -30,7 +31,10 @@ int main(int argc, char** argv) {
   run->add_option("--restart", restartPath,
                   "Continue the run of this checkpoint (DIR/checkpoint.h5); its case comes from the checkpoint");
   run->add_option("-o,--output", outDir,
-                  "Output directory (default: runs/<case name>; with --restart, the checkpoint's directory)");
+                  "Output directory (default: runs/<case name>; with --restart, the checkpoint's directory). "
+                  "An earlier run of the same case there is replaced; of another case, refused");
+  run->add_flag("--overwrite", overwrite,
+                "The output directory holds another case's run: delete that run's files (not others) and run");
   run->add_option("--set", overrides, "Override a case key: --set time.end=0.1 (repeatable)");
   run->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::NonNegativeNumber);
   run->add_flag("-q,--quiet", quiet, "No progress line");
@@ -77,6 +81,7 @@ int main(int argc, char** argv) {
       o.restart = restartPath;
       o.threads = threads;
       o.quiet = quiet;
+      o.overwrite = overwrite;
       const undex::RunOutcome r = undex::runCase(c, o);
       if (r.exitCode != 0) {
         std::cerr << "undex: run " << r.status << ": " << r.message << "\n"
@@ -96,6 +101,9 @@ int main(int argc, char** argv) {
     std::cerr << "undex: error: " << e.what() << "\n";
     return 2;
   } catch (const undex::CheckpointError& e) {
+    std::cerr << "undex: error: " << e.what() << "\n";
+    return 2;
+  } catch (const undex::OutputDirError& e) {
     std::cerr << "undex: error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

@@ -51,4 +51,11 @@ class CheckpointError : public std::runtime_error {
       : std::runtime_error(fmt::format("checkpoint {}: {}", file, reason)) {}
 };
 
+/// An output directory a run may not write into: names the directory, what it holds and
+/// the way out.
+class OutputDirError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace undex

@@ -18,6 +18,7 @@
 #include "io/checkpoint.hpp"
 #include "io/progress.hpp"
 #include "io/diagnostics_writer.hpp"
+#include "io/output_dir.hpp"
 #include "io/row_file.hpp"
 #include "io/snapshot_outputs.hpp"
 #include "sim/interrupt.hpp"
@@ -166,6 +167,38 @@ double nextCheckpointTime(const CaseSpec& c, double t) {
   return c.time.start + dt * (std::floor((t - c.time.start) / dt * (1.0 + 1e-12)) + 1.0);
 }
 
+/// What a run does to its output directory: decided before the set-up (which may fail),
+/// done after it, before the first file is written.
+struct OutputDirPlan {
+  RunFiles replaced;  ///< the files of the earlier run there that this run deletes
+};
+
+/// A restart that writes into the directory of its checkpoint, continuing the run there.
+bool restartsInPlace(const RunOptions& o) {
+  if (o.restart.empty()) return false;
+  std::error_code ec;
+  return std::filesystem::equivalent(o.restart.has_parent_path() ? o.restart.parent_path() : ".", o.outDir, ec);
+}
+
+/// Checks that the run may write into o.outDir (claimOutputDir: it replaces a run of the
+/// same case, or of any with --overwrite; throws OutputDirError otherwise).
+OutputDirPlan planOutputDir(const CaseSpec& c, const RunOptions& o) {
+  OutputDirPlan plan;
+  if (!restartsInPlace(o)) plan.replaced = claimOutputDir(o.outDir, c.name, o.overwrite);
+  return plan;
+}
+
+/// Carries out `plan`; returns the lines for the log.
+std::vector<std::string> prepareOutputDir(const OutputDirPlan& plan) {
+  std::vector<std::string> notes;
+  if (!plan.replaced.empty()) {
+    removeRunFiles(plan.replaced);
+    notes.push_back(fmt::format("deleted the files of the earlier run in {}: {}", plan.replaced.dir.string(),
+                                describe(plan.replaced)));
+  }
+  return notes;
+}
+
 template <int D>
 RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
   namespace fs = std::filesystem;
@@ -173,7 +206,8 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
   const auto wallStart = Clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - wallStart).count(); };
 
-  Simulation<D> sim(c);  // may throw CaseError: nothing written yet
+  const OutputDirPlan outputDirPlan = planOutputDir(c, o);  // may throw OutputDirError: nothing written yet
+  Simulation<D> sim(c);                                      // may throw CaseError: nothing written yet
   // Not in a checkpoint: the start sums and positions, rebuilt with the Simulation.
   const auto start = sim.conservation();
   const std::vector<std::array<double, D>> initialPositions = positionsById(sim.particles());
@@ -183,6 +217,7 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
   const long restarts = restart ? resumed.restarts + 1 : 0;
 
   fs::create_directories(o.outDir);
+  const std::vector<std::string> outputDirNotes = prepareOutputDir(outputDirPlan);
   {
     AtomicFile f(o.outDir / "case.toml");
     f.stream() << resolvedCaseToml(c);
@@ -198,6 +233,7 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
   log << fmt::format("geometry {}, {} particles, {} threads, formulation {}\n", geometryName(c.geometry.type),
                      sim.particles().nReal, threads, formulationName(c.solver.formulation));
   if (!restart) log << fmt::format("first dt {:.4e} s\n", sim.firstTimeStep());
+  for (const std::string& note : outputDirNotes) log << note << "\n";
 
   SnapshotOutputs snaps(o.outDir, c, !sim.explosives().empty());
   std::vector<double> snapshotTimesWritten = resumed.snapshotTimes;

@@ -16,6 +16,9 @@ struct RunOptions {
   /// Continue the run saved in this checkpoint (the case must be checkpointCase(restart)):
   /// outputs in outDir are appended to, snapshots numbered on.
   std::filesystem::path restart;
+  /// outDir holds the run of another case: delete that run's files (and no others) instead
+  /// of refusing the directory (io/output_dir.hpp).
+  bool overwrite = false;
 };
 
 struct RunOutcome {
@@ -25,7 +28,9 @@ struct RunOutcome {
 };
 
 /// Runs the case. The Simulation is built (and the case checked against its particles)
-/// before anything is written, so a case that cannot start leaves no output.
+/// before anything is written, so a case that cannot start leaves no output. Throws
+/// OutputDirError, before the set-up, when outDir holds the run of another case and not
+/// o.overwrite; a run of the same case there is replaced (its files deleted).
 RunOutcome runCase(const CaseSpec& c, const RunOptions& o);
 
 /// The case of a checkpoint, for `undex run --restart`: its resolved case text read back
