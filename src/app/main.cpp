@@ -31,7 +31,8 @@ int main(int argc, char** argv) {
   run->add_option("--restart", restartPath,
                   "Continue the run of this checkpoint (DIR/checkpoint.h5); its case comes from the checkpoint");
   run->add_option("-o,--output", outDir,
-                  "Output directory (default: runs/<case name>; with --restart, the checkpoint's directory). "
+                  "Output directory (default: runs/<case name>; with --restart, the checkpoint's directory, and another "
+                  "one gets a copy of the run up to the checkpoint). "
                   "An earlier run of the same case there is replaced; of another case, refused");
   run->add_flag("--overwrite", overwrite,
                 "The output directory holds another case's run: delete that run's files (not others) and run");

@@ -14,6 +14,7 @@
 #include <toml++/toml.h>
 
 #include "core/error.hpp"
+#include "io/row_file.hpp"
 
 namespace undex {
 
@@ -135,6 +136,25 @@ void removeRunFiles(const RunFiles& r) {
   std::error_code ec;
   for (const std::string_view folder : kFolders)
     if (fs::is_directory(r.dir / folder, ec) && fs::is_empty(r.dir / folder, ec)) fs::remove(r.dir / folder, ec);
+}
+
+std::vector<fs::path> copyRunFiles(const fs::path& from, const fs::path& to, const std::vector<fs::path>& whole,
+                                   const std::vector<std::pair<std::string, std::uint64_t>>& cut) {
+  std::vector<fs::path> missing;
+  auto copy = [&](const fs::path& relative) {
+    std::error_code ec;
+    if (!fs::is_regular_file(from / relative, ec)) {
+      missing.push_back(relative);
+      return false;
+    }
+    fs::create_directories((to / relative).parent_path());
+    fs::copy_file(from / relative, to / relative, fs::copy_options::overwrite_existing);
+    return true;
+  };
+  for (const fs::path& f : whole) copy(f);
+  for (const auto& [f, bytes] : cut)
+    if (copy(f)) truncateRowFile(to / f, bytes);
+  return missing;
 }
 
 }  // namespace undex

@@ -5,8 +5,10 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace undex {
@@ -44,5 +46,12 @@ RunFiles claimOutputDir(const std::filesystem::path& dir, const std::string& cas
 
 /// Deletes the files of `r`, then snapshots/ and diagnostics/ if that leaves them empty.
 void removeRunFiles(const RunFiles& r);
+
+/// Copies run files from `from` into `to` (paths relative to both): `whole` as they are,
+/// `cut` up to their first `bytes` (a file shorter is copied whole). Creates the folders.
+/// Returns the files missing from `from`, which are skipped.
+std::vector<std::filesystem::path> copyRunFiles(const std::filesystem::path& from, const std::filesystem::path& to,
+                                                const std::vector<std::filesystem::path>& whole,
+                                                const std::vector<std::pair<std::string, std::uint64_t>>& cut);
 
 }  // namespace undex

@@ -4,12 +4,23 @@
 
 #include <filesystem>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "io/case.hpp"
 #include "io/snapshot_writer.hpp"
 #include "io/vtu_writer.hpp"
 
 namespace undex {
+
+/// The files of snapshot `index` in DIR/snapshots/, in the formats of output.formats.
+inline std::vector<std::string> snapshotFiles(const CaseSpec& c, std::size_t index) {
+  std::vector<std::string> files;
+  if (c.output.csv) files.push_back(SnapshotWriter::fileName(index));
+  if (c.output.vtu) files.push_back(VtuWriter::fileName(index));
+  if (c.output.vtu && c.output.revolveSegments > 0) files.push_back(VtuWriter::revolvedFileName(index));
+  return files;
+}
 
 class SnapshotOutputs {
  public:

@@ -25,9 +25,12 @@ class SnapshotWriter {
     std::filesystem::create_directories(dir_);
   }
 
+  /// The file of snapshot `index` in DIR/snapshots/: 0000.csv, 0001.csv, …
+  static std::string fileName(std::size_t index) { return fmt::format("{:04d}.csv", index); }
+
   template <int D>
   void write(const Particles<D>& P, double time) {
-    const std::string name = fmt::format("{:04d}.csv", entries_.size());
+    const std::string name = fileName(entries_.size());
     {
       AtomicFile f(dir_ / name);
       auto& out = f.stream();
@@ -71,7 +74,7 @@ class SnapshotWriter {
   /// just those (later ones, of a run killed after its checkpoint, get written again).
   void resume(const std::vector<double>& times) {
     entries_.clear();
-    for (const double t : times) entries_.push_back({t, fmt::format("{:04d}.csv", entries_.size())});
+    for (const double t : times) entries_.push_back({t, fileName(entries_.size())});
     writeIndex();
   }
 

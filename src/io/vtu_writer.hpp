@@ -83,25 +83,29 @@ class VtuWriter {
     }
   }
 
+  /// The files of snapshot `index` in DIR/snapshots/: 0000.vtu, …, and revolved 0000_3d.vtu, ….
+  static std::string fileName(std::size_t index) { return fmt::format("{:04d}.vtu", index); }
+  static std::string revolvedFileName(std::size_t index) { return fmt::format("{:04d}_3d.vtu", index); }
+
   template <int D>
   void write(const Particles<D>& P, double time) {
     using namespace vtu_detail;
-    const std::string stem = fmt::format("{:04d}", planar_.size());
+    const std::size_t index = planar_.size();
     const std::vector<std::size_t> byId = orderById(P);
     // The velocity, then the registry's VTU fields in its order.
     std::vector<vtk::DataArray> fields{paddedVector<D>("velocity", byId, P.v)};
     P.forEachField([&](const FieldInfo& field, const auto& vec) {
       if (inSnapshot(field, kInVtu, withBurn_)) fields.push_back(scalarField(field.key(), byId, vec));
     });
-    vtk::writeVertexGrid(dir_ / (stem + ".vtu"), byId.size(), paddedVector<D>("points", byId, P.x), fields, time);
-    planar_.push_back({time, stem + ".vtu"});
+    vtk::writeVertexGrid(dir_ / fileName(index), byId.size(), paddedVector<D>("points", byId, P.x), fields, time);
+    planar_.push_back({time, fileName(index)});
     vtk::writeCollection(dir_ / "snapshots.pvd", planar_);
     if constexpr (D == 2) {
       if (cos_.empty()) return;
       fields[0] = revolvedVector("velocity", byId, P.v, cos_, sin_);
-      vtk::writeVertexGrid(dir_ / (stem + "_3d.vtu"), byId.size() * cos_.size(),
+      vtk::writeVertexGrid(dir_ / revolvedFileName(index), byId.size() * cos_.size(),
                            revolvedVector("points", byId, P.x, cos_, sin_), fields, time);
-      revolved_.push_back({time, stem + "_3d.vtu"});
+      revolved_.push_back({time, revolvedFileName(index)});
       vtk::writeCollection(dir_ / "snapshots_3d.pvd", revolved_);
     }
   }
@@ -112,9 +116,8 @@ class VtuWriter {
     planar_.clear();
     revolved_.clear();
     for (const double t : times) {
-      const std::string stem = fmt::format("{:04d}", planar_.size());
-      planar_.push_back({t, stem + ".vtu"});
-      if (!cos_.empty()) revolved_.push_back({t, stem + "_3d.vtu"});
+      if (!cos_.empty()) revolved_.push_back({t, revolvedFileName(planar_.size())});
+      planar_.push_back({t, fileName(planar_.size())});
     }
     vtk::writeCollection(dir_ / "snapshots.pvd", planar_);
     if (!cos_.empty()) vtk::writeCollection(dir_ / "snapshots_3d.pvd", revolved_);

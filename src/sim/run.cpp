@@ -10,6 +10,7 @@
 #include <optional>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 #include <omp.h>
 
@@ -170,33 +171,68 @@ double nextCheckpointTime(const CaseSpec& c, double t) {
 /// What a run does to its output directory: decided before the set-up (which may fail),
 /// done after it, before the first file is written.
 struct OutputDirPlan {
-  RunFiles replaced;  ///< the files of the earlier run there that this run deletes
+  RunFiles replaced;               ///< the files of the earlier run there that this run deletes
+  std::filesystem::path copyFrom;  ///< a restart into another directory: the checkpoint's, whose run it copies
 };
+
+/// The directory of the checkpoint a run restarts from.
+std::filesystem::path checkpointDir(const RunOptions& o) {
+  return o.restart.has_parent_path() ? o.restart.parent_path() : std::filesystem::path(".");
+}
 
 /// A restart that writes into the directory of its checkpoint, continuing the run there.
 bool restartsInPlace(const RunOptions& o) {
-  if (o.restart.empty()) return false;
   std::error_code ec;
-  return std::filesystem::equivalent(o.restart.has_parent_path() ? o.restart.parent_path() : ".", o.outDir, ec);
+  return !o.restart.empty() && std::filesystem::equivalent(checkpointDir(o), o.outDir, ec);
 }
 
 /// Checks that the run may write into o.outDir (claimOutputDir: it replaces a run of the
 /// same case, or of any with --overwrite; throws OutputDirError otherwise).
 OutputDirPlan planOutputDir(const CaseSpec& c, const RunOptions& o) {
   OutputDirPlan plan;
-  if (!restartsInPlace(o)) plan.replaced = claimOutputDir(o.outDir, c.name, o.overwrite);
+  if (restartsInPlace(o)) return plan;
+  plan.replaced = claimOutputDir(o.outDir, c.name, o.overwrite);
+  if (!o.restart.empty()) plan.copyFrom = checkpointDir(o);
   return plan;
 }
 
-/// Carries out `plan`; returns the lines for the log.
-std::vector<std::string> prepareOutputDir(const OutputDirPlan& plan) {
-  std::vector<std::string> notes;
+/// Lines for the log; the warnings also go to stderr.
+struct OutputDirNotes {
+  std::vector<std::string> notes, warnings;
+};
+
+/// Carries out `plan`. A restart into another directory copies there the run of the
+/// checkpoint's directory up to the checkpoint (`resumed`): undex.log, the snapshots
+/// written before it, and the diagnostics it appends to, cut at their checkpointed sizes.
+/// The rest (index.csv, the .pvd files, case.toml, the end-of-run files) the run writes
+/// anew, so the other directory holds the whole run and the first is left as it was.
+OutputDirNotes prepareOutputDir(const OutputDirPlan& plan, const CaseSpec& c, const RunOptions& o,
+                                const OutputProgress& resumed) {
+  namespace fs = std::filesystem;
+  OutputDirNotes out;
   if (!plan.replaced.empty()) {
     removeRunFiles(plan.replaced);
-    notes.push_back(fmt::format("deleted the files of the earlier run in {}: {}", plan.replaced.dir.string(),
-                                describe(plan.replaced)));
+    out.notes.push_back(fmt::format("deleted the files of the earlier run in {}: {}", plan.replaced.dir.string(),
+                                    describe(plan.replaced)));
   }
-  return notes;
+  if (!plan.copyFrom.empty()) {
+    std::vector<fs::path> whole{"undex.log"};
+    for (std::size_t k = 0; k < resumed.snapshotTimes.size(); ++k)
+      for (const std::string& f : snapshotFiles(c, k)) whole.push_back(fs::path("snapshots") / f);
+    const std::vector<fs::path> missing = copyRunFiles(plan.copyFrom, o.outDir, whole, resumed.appendedFiles);
+    out.notes.push_back(fmt::format("copied from {} the run up to its checkpoint: undex.log, {} snapshots, {} "
+                                    "diagnostics files",
+                                    plan.copyFrom.string(), resumed.snapshotTimes.size(), resumed.appendedFiles.size()));
+    if (!missing.empty()) {
+      std::vector<std::string> names;
+      for (std::size_t k = 0; k < std::min<std::size_t>(missing.size(), 4); ++k) names.push_back(missing[k].string());
+      out.warnings.push_back(fmt::format("{} lacks {} file{} of the run up to its checkpoint ({}{}), so {} does too",
+                                         plan.copyFrom.string(), missing.size(), missing.size() == 1 ? "" : "s",
+                                         fmt::join(names, ", "), missing.size() > names.size() ? ", …" : "",
+                                         o.outDir.string()));
+    }
+  }
+  return out;
 }
 
 template <int D>
@@ -217,7 +253,7 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
   const long restarts = restart ? resumed.restarts + 1 : 0;
 
   fs::create_directories(o.outDir);
-  const std::vector<std::string> outputDirNotes = prepareOutputDir(outputDirPlan);
+  const OutputDirNotes outputDirNotes = prepareOutputDir(outputDirPlan, c, o, resumed);
   {
     AtomicFile f(o.outDir / "case.toml");
     f.stream() << resolvedCaseToml(c);
@@ -233,7 +269,11 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
   log << fmt::format("geometry {}, {} particles, {} threads, formulation {}\n", geometryName(c.geometry.type),
                      sim.particles().nReal, threads, formulationName(c.solver.formulation));
   if (!restart) log << fmt::format("first dt {:.4e} s\n", sim.firstTimeStep());
-  for (const std::string& note : outputDirNotes) log << note << "\n";
+  for (const std::string& note : outputDirNotes.notes) log << note << "\n";
+  for (const std::string& w : outputDirNotes.warnings) {
+    log << "WARNING: " << w << "\n";
+    std::fprintf(stderr, "undex: warning: %s\n", w.c_str());
+  }
 
   SnapshotOutputs snaps(o.outDir, c, !sim.explosives().empty());
   std::vector<double> snapshotTimesWritten = resumed.snapshotTimes;

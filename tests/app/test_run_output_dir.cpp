@@ -151,5 +151,47 @@ TEST_F(RunOutputDir, ReRunningTheSameCaseReplacesItsEarlierOutputs) {
       << log;
 }
 
+TEST_F(RunOutputDir, ARestartIntoAnotherDirectoryCopiesTheRunUpToItsCheckpoint) {
+  const fs::path ref = root_ / "ref", a = root_ / "A", b = root_ / "B";
+  ASSERT_EQ(undex(sepRun(ref)), 0) << output();
+  // Stopped after 50 of 142 steps, between snapshots 1 (step 33) and 2 (step 71).
+  ASSERT_EQ(undex(sepRun(a, {"--set", "time.max_steps=50"})), 0) << output();
+  ASSERT_EQ(summary(a)["status"], "stopped at time.max_steps");
+  ASSERT_TRUE(fs::exists(a / "snapshots" / "0001.csv"));
+  ASSERT_FALSE(fs::exists(a / "snapshots" / "0002.csv"));
+  const auto aBefore = filesUnder(a);
+
+  ASSERT_EQ(undex({"run", "--restart", (a / "checkpoint.h5").string(), "-o", b.string(), "--set", "time.max_steps=0"}),
+            0)
+      << output();
+  EXPECT_EQ(differences(filesUnder(a), aBefore), std::vector<std::string>{})
+      << "the checkpoint's directory is left as it was";
+  // B is the whole run, byte for byte the uninterrupted one.
+  const auto refFiles = filesUnder(ref), bFiles = filesUnder(b);
+  EXPECT_EQ(namesOf(bFiles), namesOf(refFiles));
+  int compared = 0;
+  for (const auto& [name, contents] : refFiles) {
+    if (name == "summary.json" || name == "undex.log" || name == "checkpoint.h5") continue;
+    ASSERT_TRUE(bFiles.contains(name)) << name;
+    EXPECT_TRUE(bFiles.at(name) == contents) << name << " differs";
+    ++compared;
+  }
+  EXPECT_GE(compared, 20);  // 5 snapshots in two formats, index.csv, the pvd, 10 diagnostics
+  EXPECT_EQ(summary(b)["snapshots"], 5);
+  const std::string log = bFiles.at("undex.log");
+  EXPECT_EQ(log.find(aBefore.at("undex.log")), 0u) << "B's log goes on from A's:\n" << log;
+  EXPECT_NE(log.find("restart 1 of case sep_cylinder"), std::string::npos) << log;
+}
+
+TEST_F(RunOutputDir, ARestartIntoADirectoryHoldingAnotherCasesRunIsRefused) {
+  const fs::path a = root_ / "A", b = root_ / "B";
+  ASSERT_EQ(undex(sodRun(a, {"--set", "time.max_steps=20"})), 0) << output();
+  ASSERT_EQ(undex(sepRun(b, {"--set", "time.end=1e-6"})), 0) << output();
+  const auto bBefore = filesUnder(b);
+  EXPECT_EQ(undex({"run", "--restart", (a / "checkpoint.h5").string(), "-o", b.string()}), 2) << output();
+  EXPECT_NE(output().find("'sep_cylinder'"), std::string::npos) << output();
+  EXPECT_EQ(differences(filesUnder(b), bBefore), std::vector<std::string>{});
+}
+
 }  // namespace
 }  // namespace undex

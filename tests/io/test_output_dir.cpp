@@ -130,5 +130,20 @@ TEST_F(OutputDirFiles, TheSameCaseOrOverwriteClearsTheRunsFilesAndKeepsTheUsers)
   EXPECT_TRUE(fs::exists(dir_ / "notes.txt"));
 }
 
+TEST_F(OutputDirFiles, ACopyTakesWholeFilesAndCutsTheAppendedOnes) {
+  const fs::path from = dir_ / "A", to = dir_ / "B";
+  write("A/undex.log", "line 1\nline 2\n");
+  write("A/snapshots/0000.csv", "x\n1\n");
+  write("A/diagnostics/front.csv", "time,x,x,p\n0,1,1,2\n1,2,2,3\n");
+  const std::vector<fs::path> missing =
+      copyRunFiles(from, to, {"undex.log", "snapshots/0000.csv", "snapshots/0000.vtu"},
+                   {{"diagnostics/front.csv", 19}, {"diagnostics/mixing.csv", 10}});
+  EXPECT_EQ(missing, (std::vector<fs::path>{"snapshots/0000.vtu", "diagnostics/mixing.csv"}));
+  EXPECT_EQ(read(to / "undex.log"), "line 1\nline 2\n");
+  EXPECT_EQ(read(to / "snapshots" / "0000.csv"), "x\n1\n");
+  EXPECT_EQ(read(to / "diagnostics" / "front.csv"), "time,x,x,p\n0,1,1,2\n");
+  EXPECT_EQ(read(from / "diagnostics" / "front.csv"), "time,x,x,p\n0,1,1,2\n1,2,2,3\n") << "the source stays";
+}
+
 }  // namespace
 }  // namespace undex
