@@ -124,7 +124,9 @@ RunFiles claimOutputDir(const fs::path& dir, const std::string& caseName, bool o
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
     throw OutputDirError(fmt::format("output directory {} is not a directory: give another one with -o", dir.string()));
   RunFiles r = runFilesIn(dir);
-  if (r.empty() || overwrite || (!r.caseName.empty() && r.caseName == caseName)) return r;
+  const bool onlyTemporaries =
+      std::all_of(r.files.begin(), r.files.end(), [](const fs::path& f) { return f.extension() == ".tmp"; });
+  if (onlyTemporaries || overwrite || (!r.caseName.empty() && r.caseName == caseName)) return r;
   throw OutputDirError(fmt::format(
       "output directory {} holds {}; this run is of case '{}'. Give another directory with -o, or --overwrite to "
       "delete that run's files (other files there stay)",
@@ -136,6 +138,13 @@ void removeRunFiles(const RunFiles& r) {
   std::error_code ec;
   for (const std::string_view folder : kFolders)
     if (fs::is_directory(r.dir / folder, ec) && fs::is_empty(r.dir / folder, ec)) fs::remove(r.dir / folder, ec);
+}
+
+std::vector<fs::path> removeStrayTemporaries(const fs::path& dir) {
+  std::vector<fs::path> removed;
+  for (const fs::path& f : runFilesIn(dir).files)
+    if (f.extension() == ".tmp" && fs::remove(dir / f)) removed.push_back(f);
+  return removed;
 }
 
 std::vector<fs::path> copyRunFiles(const fs::path& from, const fs::path& to, const std::vector<fs::path>& whole,

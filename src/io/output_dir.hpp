@@ -39,13 +39,17 @@ std::string describe(const RunFiles& r);
 
 /// Checks, before anything is written, that a run of case `caseName` may write into `dir`,
 /// and returns the files of the earlier run there that it replaces: none when `dir` does
-/// not exist or holds no run's files; all of them when they are of the same case, or with
-/// `overwrite`. Throws OutputDirError, naming `dir`, what it holds and --overwrite, when
+/// not exist or holds no run's files; all of them when they are of the same case, with
+/// `overwrite`, or when they are only temporary files (left by a killed run). Throws OutputDirError, naming `dir`, what it holds and --overwrite, when
 /// they are of another case (or of one no case.toml names), and when `dir` is not a folder.
 RunFiles claimOutputDir(const std::filesystem::path& dir, const std::string& caseName, bool overwrite);
 
 /// Deletes the files of `r`, then snapshots/ and diagnostics/ if that leaves them empty.
 void removeRunFiles(const RunFiles& r);
+
+/// Deletes the temporary files (a run's files with `.tmp`) that a killed run left in `dir`.
+/// Returns them, relative to `dir`.
+std::vector<std::filesystem::path> removeStrayTemporaries(const std::filesystem::path& dir);
 
 /// Copies run files from `from` into `to` (paths relative to both): `whole` as they are,
 /// `cut` up to their first `bytes` (a file shorter is copied whole). Creates the folders.

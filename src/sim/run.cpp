@@ -206,6 +206,7 @@ struct OutputDirNotes {
 /// written before it, and the diagnostics it appends to, cut at their checkpointed sizes.
 /// The rest (index.csv, the .pvd files, case.toml, the end-of-run files) the run writes
 /// anew, so the other directory holds the whole run and the first is left as it was.
+/// Last, the temporary files a killed run left (checkpoint.h5.tmp, …) are deleted.
 OutputDirNotes prepareOutputDir(const OutputDirPlan& plan, const CaseSpec& c, const RunOptions& o,
                                 const OutputProgress& resumed) {
   namespace fs = std::filesystem;
@@ -231,6 +232,11 @@ OutputDirNotes prepareOutputDir(const OutputDirPlan& plan, const CaseSpec& c, co
                                          fmt::join(names, ", "), missing.size() > names.size() ? ", …" : "",
                                          o.outDir.string()));
     }
+  }
+  if (const std::vector<fs::path> stray = removeStrayTemporaries(o.outDir); !stray.empty()) {
+    std::vector<std::string> names;
+    for (const fs::path& f : stray) names.push_back(f.generic_string());
+    out.notes.push_back(fmt::format("deleted the temporary files a killed run left: {}", fmt::join(names, ", ")));
   }
   return out;
 }

@@ -193,5 +193,29 @@ TEST_F(RunOutputDir, ARestartIntoADirectoryHoldingAnotherCasesRunIsRefused) {
   EXPECT_EQ(differences(filesUnder(b), bBefore), std::vector<std::string>{});
 }
 
+TEST_F(RunOutputDir, AKilledRunsTemporaryFilesAreRemovedAtTheNextStart) {
+  const fs::path dir = root_ / "D";
+  ASSERT_EQ(undex(sodRun(dir, {"--set", "time.max_steps=20"})), 0) << output();  // snapshot 0 only
+  ASSERT_FALSE(fs::exists(dir / "snapshots" / "0001.csv"));
+  // What SIGKILL leaves in the middle of writing a checkpoint and a snapshot.
+  writeFile(dir / "checkpoint.h5.tmp", "\x89HDF\r\n half a checkpoint");
+  writeFile(dir / "snapshots" / "0001.csv.tmp", "x,vx\n0.1");
+  writeFile(dir / "snapshots" / "mine.tmp", "the user's");
+
+  // A restart in place that stops before snapshot 1: nothing of its own replaces them.
+  ASSERT_EQ(undex({"run", "--restart", (dir / "checkpoint.h5").string(), "--set", "time.max_steps=25"}), 0)
+      << output();
+  EXPECT_FALSE(fs::exists(dir / "snapshots" / "0001.csv.tmp"));
+  EXPECT_FALSE(fs::exists(dir / "checkpoint.h5.tmp"));
+  EXPECT_TRUE(fs::exists(dir / "snapshots" / "mine.tmp"));
+  EXPECT_EQ(summary(dir)["status"], "stopped at time.max_steps");
+
+  // A fresh run that goes unstable at its first step, so writes no checkpoint of its own.
+  writeFile(dir / "checkpoint.h5.tmp", "\x89HDF\r\n half a checkpoint");
+  ASSERT_EQ(undex(sodRun(dir, {"--set", "time.dt_collapse=0.99"})), 3) << output();
+  EXPECT_FALSE(fs::exists(dir / "checkpoint.h5.tmp"));
+  EXPECT_TRUE(fs::exists(dir / "snapshots" / "mine.tmp"));
+}
+
 }  // namespace
 }  // namespace undex

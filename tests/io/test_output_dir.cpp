@@ -130,6 +130,28 @@ TEST_F(OutputDirFiles, TheSameCaseOrOverwriteClearsTheRunsFilesAndKeepsTheUsers)
   EXPECT_TRUE(fs::exists(dir_ / "notes.txt"));
 }
 
+TEST_F(OutputDirFiles, StrayTemporariesAreTheRunsOnly) {
+  writeRun("sod");
+  write("checkpoint.h5.tmp", "half");
+  write("snapshots/0003.vtu.tmp", "half");
+  write("diagnostics/envelope.csv.tmp", "half");
+  write("mine.tmp", "mine\n");
+  EXPECT_EQ(removeStrayTemporaries(dir_),
+            (std::vector<fs::path>{"checkpoint.h5.tmp", "diagnostics/envelope.csv.tmp", "snapshots/0003.vtu.tmp"}));
+  EXPECT_FALSE(fs::exists(dir_ / "checkpoint.h5.tmp"));
+  EXPECT_FALSE(fs::exists(dir_ / "snapshots" / "0003.vtu.tmp"));
+  EXPECT_FALSE(fs::exists(dir_ / "diagnostics" / "envelope.csv.tmp"));
+  EXPECT_TRUE(fs::exists(dir_ / "mine.tmp"));
+  EXPECT_TRUE(fs::exists(dir_ / "snapshots" / "0000.csv"));
+}
+
+TEST_F(OutputDirFiles, ADirectoryHoldingOnlyAKilledRunsTemporariesIsFree) {
+  write("checkpoint.h5.tmp", "half");
+  write("notes.txt", "mine\n");
+  const RunFiles r = claimOutputDir(dir_, "sod", false);
+  EXPECT_EQ(r.files, std::vector<fs::path>{"checkpoint.h5.tmp"});
+}
+
 TEST_F(OutputDirFiles, ACopyTakesWholeFilesAndCutsTheAppendedOnes) {
   const fs::path from = dir_ / "A", to = dir_ / "B";
   write("A/undex.log", "line 1\nline 2\n");
