@@ -10,7 +10,6 @@
 #include <optional>
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 #include <omp.h>
 
@@ -19,10 +18,10 @@
 #include "io/checkpoint.hpp"
 #include "io/progress.hpp"
 #include "io/diagnostics_writer.hpp"
-#include "io/output_dir.hpp"
 #include "io/row_file.hpp"
 #include "io/snapshot_outputs.hpp"
 #include "sim/interrupt.hpp"
+#include "sim/run_output_dir.hpp"
 #include "sim/simulation.hpp"
 
 namespace undex {
@@ -166,79 +165,6 @@ double nextCheckpointTime(const CaseSpec& c, double t) {
   const double dt = c.output.checkpointInterval;
   if (!(dt > 0.0)) return INFINITY;
   return c.time.start + dt * (std::floor((t - c.time.start) / dt * (1.0 + 1e-12)) + 1.0);
-}
-
-/// What a run does to its output directory: decided before the set-up (which may fail),
-/// done after it, before the first file is written.
-struct OutputDirPlan {
-  RunFiles replaced;               ///< the files of the earlier run there that this run deletes
-  std::filesystem::path copyFrom;  ///< a restart into another directory: the checkpoint's, whose run it copies
-};
-
-/// The directory of the checkpoint a run restarts from.
-std::filesystem::path checkpointDir(const RunOptions& o) {
-  return o.restart.has_parent_path() ? o.restart.parent_path() : std::filesystem::path(".");
-}
-
-/// A restart that writes into the directory of its checkpoint, continuing the run there.
-bool restartsInPlace(const RunOptions& o) {
-  std::error_code ec;
-  return !o.restart.empty() && std::filesystem::equivalent(checkpointDir(o), o.outDir, ec);
-}
-
-/// Checks that the run may write into o.outDir (claimOutputDir: it replaces a run of the
-/// same case, or of any with --overwrite; throws OutputDirError otherwise).
-OutputDirPlan planOutputDir(const CaseSpec& c, const RunOptions& o) {
-  OutputDirPlan plan;
-  if (restartsInPlace(o)) return plan;
-  plan.replaced = claimOutputDir(o.outDir, c.name, o.overwrite);
-  if (!o.restart.empty()) plan.copyFrom = checkpointDir(o);
-  return plan;
-}
-
-/// Lines for the log; the warnings also go to stderr.
-struct OutputDirNotes {
-  std::vector<std::string> notes, warnings;
-};
-
-/// Carries out `plan`. A restart into another directory copies there the run of the
-/// checkpoint's directory up to the checkpoint (`resumed`): undex.log, the snapshots
-/// written before it, and the diagnostics it appends to, cut at their checkpointed sizes.
-/// The rest (index.csv, the .pvd files, case.toml, the end-of-run files) the run writes
-/// anew, so the other directory holds the whole run and the first is left as it was.
-/// Last, the temporary files a killed run left (checkpoint.h5.tmp, …) are deleted.
-OutputDirNotes prepareOutputDir(const OutputDirPlan& plan, const CaseSpec& c, const RunOptions& o,
-                                const OutputProgress& resumed) {
-  namespace fs = std::filesystem;
-  OutputDirNotes out;
-  if (!plan.replaced.empty()) {
-    removeRunFiles(plan.replaced);
-    out.notes.push_back(fmt::format("deleted the files of the earlier run in {}: {}", plan.replaced.dir.string(),
-                                    describe(plan.replaced)));
-  }
-  if (!plan.copyFrom.empty()) {
-    std::vector<fs::path> whole{"undex.log"};
-    for (std::size_t k = 0; k < resumed.snapshotTimes.size(); ++k)
-      for (const std::string& f : snapshotFiles(c, k)) whole.push_back(fs::path("snapshots") / f);
-    const std::vector<fs::path> missing = copyRunFiles(plan.copyFrom, o.outDir, whole, resumed.appendedFiles);
-    out.notes.push_back(fmt::format("copied from {} the run up to its checkpoint: undex.log, {} snapshots, {} "
-                                    "diagnostics files",
-                                    plan.copyFrom.string(), resumed.snapshotTimes.size(), resumed.appendedFiles.size()));
-    if (!missing.empty()) {
-      std::vector<std::string> names;
-      for (std::size_t k = 0; k < std::min<std::size_t>(missing.size(), 4); ++k) names.push_back(missing[k].string());
-      out.warnings.push_back(fmt::format("{} lacks {} file{} of the run up to its checkpoint ({}{}), so {} does too",
-                                         plan.copyFrom.string(), missing.size(), missing.size() == 1 ? "" : "s",
-                                         fmt::join(names, ", "), missing.size() > names.size() ? ", …" : "",
-                                         o.outDir.string()));
-    }
-  }
-  if (const std::vector<fs::path> stray = removeStrayTemporaries(o.outDir); !stray.empty()) {
-    std::vector<std::string> names;
-    for (const fs::path& f : stray) names.push_back(f.generic_string());
-    out.notes.push_back(fmt::format("deleted the temporary files a killed run left: {}", fmt::join(names, ", ")));
-  }
-  return out;
 }
 
 template <int D>
