@@ -21,6 +21,7 @@
 #include "io/row_file.hpp"
 #include "io/snapshot_outputs.hpp"
 #include "sim/interrupt.hpp"
+#include "sim/run_output_dir.hpp"
 #include "sim/simulation.hpp"
 
 namespace undex {
@@ -173,7 +174,8 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
   const auto wallStart = Clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - wallStart).count(); };
 
-  Simulation<D> sim(c);  // may throw CaseError: nothing written yet
+  const OutputDirPlan outputDirPlan = planOutputDir(c, o);  // may throw OutputDirError: nothing written yet
+  Simulation<D> sim(c);                                      // may throw CaseError: nothing written yet
   // Not in a checkpoint: the start sums and positions, rebuilt with the Simulation.
   const auto start = sim.conservation();
   const std::vector<std::array<double, D>> initialPositions = positionsById(sim.particles());
@@ -183,6 +185,7 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
   const long restarts = restart ? resumed.restarts + 1 : 0;
 
   fs::create_directories(o.outDir);
+  const OutputDirNotes outputDirNotes = prepareOutputDir(outputDirPlan, c, o, resumed);
   {
     AtomicFile f(o.outDir / "case.toml");
     f.stream() << resolvedCaseToml(c);
@@ -198,6 +201,11 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
   log << fmt::format("geometry {}, {} particles, {} threads, formulation {}\n", geometryName(c.geometry.type),
                      sim.particles().nReal, threads, formulationName(c.solver.formulation));
   if (!restart) log << fmt::format("first dt {:.4e} s\n", sim.firstTimeStep());
+  for (const std::string& note : outputDirNotes.notes) log << note << "\n";
+  for (const std::string& w : outputDirNotes.warnings) {
+    log << "WARNING: " << w << "\n";
+    std::fprintf(stderr, "undex: warning: %s\n", w.c_str());
+  }
 
   SnapshotOutputs snaps(o.outDir, c, !sim.explosives().empty());
   std::vector<double> snapshotTimesWritten = resumed.snapshotTimes;
