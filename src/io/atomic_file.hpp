@@ -2,10 +2,14 @@
 // leaves a half-written file behind.
 #pragma once
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <string>
+
+#include "io/fault_injection.hpp"
 
 namespace undex {
 
@@ -13,7 +17,7 @@ class AtomicFile {
  public:
   explicit AtomicFile(std::filesystem::path target)
       : target_(std::move(target)), tmp_(target_.string() + ".tmp") {
-    out_.open(tmp_, std::ios::out | std::ios::trunc);
+    out_.open(tmp_, std::ios::out | std::ios::trunc | std::ios::binary);
     if (!out_) throw std::runtime_error("cannot write " + tmp_.string());
   }
   AtomicFile(const AtomicFile&) = delete;
@@ -28,10 +32,22 @@ class AtomicFile {
 
   std::ofstream& stream() { return out_; }
 
-  /// Flush, close and rename into place.
+  /// Flush, close and rename into place. A write that fails (a full disk) throws, naming
+  /// the temporary file, which the destructor removes; the target is left as it was.
   void commit() {
+    if (injectedWriteFailure(target_)) {
+      out_.close();
+      throw std::runtime_error("error writing " + tmp_.string() + ": " + std::strerror(ENOSPC) +
+                               " (injected by UNDEX_FAIL_WRITE)");
+    }
+    // The reason: the errno of the write that failed, before the close or in it.
+    const int earlier = out_ ? 0 : errno;
+    errno = 0;
     out_.close();
-    if (!out_) throw std::runtime_error("error writing " + tmp_.string());
+    const int reason = errno != 0 ? errno : earlier;
+    if (!out_)
+      throw std::runtime_error("error writing " + tmp_.string() +
+                               (reason != 0 ? ": " + std::string(std::strerror(reason)) : std::string()));
     std::filesystem::rename(tmp_, target_);
     committed_ = true;
   }

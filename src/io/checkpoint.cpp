@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "core/version.hpp"
+#include "io/atomic_file.hpp"
 #include "io/hdf5_file.hpp"
 
 namespace undex {
@@ -73,58 +74,69 @@ CheckpointInfo readCheckpointInfo(const std::filesystem::path& file) {
   }
 }
 
+namespace {
+
+/// The bytes of the checkpoint file (see Hdf5File on why it is built in memory).
+template <int D>
+std::vector<char> checkpointImage(const std::filesystem::path& file, const Checkpoint<D>& c) {
+  const auto& s = c.state;
+  std::size_t expected = c.caseToml.size() + (std::size_t{1} << 16);  // the arrays, and room for the rest
+  s.particles.forEachField([&](const FieldInfo&, const auto& v) { expected += v.size() * sizeof(v[0]); });
+  Hdf5File f = Hdf5File::createInMemory(file.string(), expected);
+  f.setAttribute(".", "format", kCheckpointFormat);
+  f.setAttribute(".", "undex_version", c.undexVersion);
+  f.setAttribute(".", "dimension", std::int64_t{D});
+  f.setAttribute(".", "time", s.t);
+  f.setAttribute(".", "dt_first", s.dtFirst);
+  f.setAttribute(".", "dt_last", s.dtLast);
+  f.setAttribute(".", "boundary_power", s.boundaryPower);
+  f.setAttribute(".", "boundary_work", s.boundaryWork);
+  f.setAttribute(".", "cell_size", s.cellSize);
+  f.setAttribute(".", "cell_radius", s.cellRadius);
+  f.setAttribute(".", "steps", std::int64_t{s.counters.steps});
+  f.setAttribute(".", "pairs", std::uint64_t{s.counters.pairs});
+  f.setAttribute(".", "fallbacks", std::uint64_t{s.counters.fallbacks});
+  f.setAttribute(".", "wall_crossings", std::uint64_t{s.counters.wallCrossings});
+  f.setAttribute(".", "sync_steps", std::int64_t{s.counters.syncSteps});
+  f.setAttribute(".", "particle_steps", std::uint64_t{s.counters.particleSteps});
+  f.setAttribute(".", "wake_ups", std::uint64_t{s.counters.wakeUps});
+  f.setAttribute(".", "cut_count", std::uint64_t{s.cutCount});
+  f.writeString("case_toml", c.caseToml);
+  f.writeString("case_source", c.caseSource);
+
+  f.createGroup("particles");
+  f.setAttribute("particles", "n_real", std::uint64_t{s.particles.nReal});
+  s.particles.forEachField(
+      [&](const FieldInfo& field, const auto& v) { f.writeArray("particles/" + field.key(), v); });
+
+  f.createGroup("interface");
+  for (int k = 0; k < D; ++k) {
+    f.writeArray(fmt::format("interface/x{}", k), s.markerX[k]);
+    f.writeArray(fmt::format("interface/v{}", k), s.markerV[k]);
+  }
+
+  const OutputProgress& o = c.output;
+  f.createGroup("output");
+  f.setAttribute("output", "next_snapshot", std::uint64_t{o.nextSnapshot});
+  f.setAttribute("output", "wall_seconds", o.wallSeconds);
+  f.setAttribute("output", "restarts", std::int64_t{o.restarts});
+  f.writeArray("output/snapshot_times", o.snapshotTimes);
+  f.writeString("output/appended_files", appendedFilesText(o.appendedFiles));
+  f.createGroup("output/accumulators");
+  for (const auto& [name, values] : o.accumulators) f.writeArray("output/accumulators/" + name, values);
+  return f.image();
+}
+
+}  // namespace
+
 template <int D>
 void writeCheckpoint(const std::filesystem::path& file, const Checkpoint<D>& c) {
-  const std::filesystem::path tmp = file.string() + ".tmp";
   try {
-    Hdf5File f = Hdf5File::create(tmp);
-    const auto& s = c.state;
-    f.setAttribute(".", "format", kCheckpointFormat);
-    f.setAttribute(".", "undex_version", c.undexVersion);
-    f.setAttribute(".", "dimension", std::int64_t{D});
-    f.setAttribute(".", "time", s.t);
-    f.setAttribute(".", "dt_first", s.dtFirst);
-    f.setAttribute(".", "dt_last", s.dtLast);
-    f.setAttribute(".", "boundary_power", s.boundaryPower);
-    f.setAttribute(".", "boundary_work", s.boundaryWork);
-    f.setAttribute(".", "cell_size", s.cellSize);
-    f.setAttribute(".", "cell_radius", s.cellRadius);
-    f.setAttribute(".", "steps", std::int64_t{s.counters.steps});
-    f.setAttribute(".", "pairs", std::uint64_t{s.counters.pairs});
-    f.setAttribute(".", "fallbacks", std::uint64_t{s.counters.fallbacks});
-    f.setAttribute(".", "wall_crossings", std::uint64_t{s.counters.wallCrossings});
-    f.setAttribute(".", "sync_steps", std::int64_t{s.counters.syncSteps});
-    f.setAttribute(".", "particle_steps", std::uint64_t{s.counters.particleSteps});
-    f.setAttribute(".", "wake_ups", std::uint64_t{s.counters.wakeUps});
-    f.setAttribute(".", "cut_count", std::uint64_t{s.cutCount});
-    f.writeString("case_toml", c.caseToml);
-    f.writeString("case_source", c.caseSource);
-
-    f.createGroup("particles");
-    f.setAttribute("particles", "n_real", std::uint64_t{s.particles.nReal});
-    s.particles.forEachField(
-        [&](const FieldInfo& field, const auto& v) { f.writeArray("particles/" + field.key(), v); });
-
-    f.createGroup("interface");
-    for (int k = 0; k < D; ++k) {
-      f.writeArray(fmt::format("interface/x{}", k), s.markerX[k]);
-      f.writeArray(fmt::format("interface/v{}", k), s.markerV[k]);
-    }
-
-    const OutputProgress& o = c.output;
-    f.createGroup("output");
-    f.setAttribute("output", "next_snapshot", std::uint64_t{o.nextSnapshot});
-    f.setAttribute("output", "wall_seconds", o.wallSeconds);
-    f.setAttribute("output", "restarts", std::int64_t{o.restarts});
-    f.writeArray("output/snapshot_times", o.snapshotTimes);
-    f.writeString("output/appended_files", appendedFilesText(o.appendedFiles));
-    f.createGroup("output/accumulators");
-    for (const auto& [name, values] : o.accumulators) f.writeArray("output/accumulators/" + name, values);
-    f.close();
-    std::filesystem::rename(tmp, file);
-  } catch (const std::exception& e) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
+    const std::vector<char> image = checkpointImage(file, c);
+    AtomicFile out(file);
+    out.stream().write(image.data(), static_cast<std::streamsize>(image.size()));
+    out.commit();
+  } catch (const std::exception& e) {  // the .tmp is gone, the previous checkpoint untouched
     throw CheckpointError(file.string(), std::string("cannot write it: ") + e.what());
   }
 }

@@ -91,7 +91,8 @@ struct CheckpointInfo {
 CheckpointInfo readCheckpointInfo(const std::filesystem::path& file);
 
 /// Writes to `file`.tmp and renames it into place, so a killed run leaves the previous
-/// checkpoint whole. Throws CheckpointError.
+/// checkpoint whole. Throws CheckpointError when it cannot be written (a full disk): the
+/// .tmp is removed then, and the previous checkpoint left as it was.
 template <int D>
 void writeCheckpoint(const std::filesystem::path& file, const Checkpoint<D>& c);
 

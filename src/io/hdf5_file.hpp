@@ -38,8 +38,6 @@ class Hdf5Id {
   }
   ~Hdf5Id() { reset(); }
   hid_t get() const { return id_; }
-  /// Gives up ownership (the caller closes it).
-  hid_t release() { return std::exchange(id_, -1); }
 
  private:
   void reset() {
@@ -61,14 +59,27 @@ hid_t hdf5Type() {
   else static_assert(sizeof(T) == 0, "no HDF5 type for T");
 }
 
-/// One HDF5 file, opened for writing (created, truncated) or for reading. Objects are
-/// named by paths from the root ("particles/x0"); "." is the root group. Failures throw
+/// One HDF5 file, built in memory for writing or opened for reading. Objects are named by
+/// paths from the root ("particles/x0"); "." is the root group. Failures throw
 /// std::runtime_error naming the object; HDF5's own error printing is off meanwhile.
+///
+/// HDF5 never writes to disk here. A write that fails at H5Fclose (a full disk) leaves
+/// HDF5 1.10 with a file id it can neither close nor forget: H5Fclose frees the file and
+/// fails, the id stays behind, and the library's exit cleanup crashes on it (HDF5 issue
+/// 2257, CVE-2020-10812; Debian 12 has 1.10.8). So a file to write is built with the core driver, without a
+/// backing store, and its image() is written out by the caller as ordinary bytes.
 class Hdf5File {
  public:
-  static Hdf5File create(const std::filesystem::path& file) {
+  /// An empty file in memory, named `name` (in HDF5's messages only); `sizeHint` [bytes]
+  /// is the size expected, so that the buffer is allocated once.
+  static Hdf5File createInMemory(const std::string& name, std::size_t sizeHint) {
     Hdf5File f;
-    f.file_ = Hdf5Id(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, "cannot create the file");
+    const Hdf5Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "cannot make a file access property list");
+    const std::size_t increment = std::max<std::size_t>(sizeHint, std::size_t{1} << 20);
+    if (H5Pset_fapl_core(fapl.get(), increment, /*backing_store=*/0) < 0)
+      throw std::runtime_error("cannot select HDF5's in-memory driver");
+    f.file_ = Hdf5Id(H5Fcreate(name.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose,
+                     "cannot create the file in memory");
     return f;
   }
   static Hdf5File openReadOnly(const std::filesystem::path& file) {
@@ -79,9 +90,15 @@ class Hdf5File {
     return f;
   }
 
-  /// Flush and close (also done by the destructor, which cannot report a failure).
-  void close() {
-    if (H5Fclose(file_.release()) < 0) throw std::runtime_error("cannot close the file (disk full?)");
+  /// The bytes of a file made by createInMemory, as it stands: what a file on disk holds.
+  std::vector<char> image() {
+    if (H5Fflush(file_.get(), H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error("cannot flush the file in memory");
+    const ssize_t size = H5Fget_file_image(file_.get(), nullptr, 0);
+    if (size <= 0) throw std::runtime_error("cannot take the image of the file in memory");
+    std::vector<char> bytes(static_cast<std::size_t>(size));
+    if (H5Fget_file_image(file_.get(), bytes.data(), bytes.size()) != size)
+      throw std::runtime_error("cannot take the image of the file in memory");
+    return bytes;
   }
 
   void createGroup(const std::string& path) {

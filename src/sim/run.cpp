@@ -263,12 +263,13 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
 
   // Checkpoints: every output.checkpoint_interval of simulated time (after the step that
   // reaches it: steps are not shortened for them, so they do not change the run), every
-  // output.checkpoint_wall_seconds, at the end and on SIGINT/SIGTERM.
+  // output.checkpoint_wall_seconds, at the end and on SIGINT/SIGTERM. One that cannot be
+  // written (a full disk) fails the run there; the previous one stays whole.
   const fs::path checkpointFile = o.outDir / "checkpoint.h5";
   std::optional<fs::path> lastCheckpoint;
   if (restart) lastCheckpoint = o.restart;
   double nextCheckpoint = nextCheckpointTime(c, sim.time()), lastCheckpointWall = 0.0;
-  auto saveCheckpoint = [&] {
+  auto saveCheckpoint = [&]() -> std::optional<RunOutcome> {  // the failed outcome, if it fails
     Checkpoint<D> ck{kVersion, resolvedCaseToml(c), c.source, sim.state(), {}};
     ck.output.nextSnapshot = next;
     ck.output.snapshotTimes = snapshotTimesWritten;
@@ -283,16 +284,21 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
     }
     try {
       writeCheckpoint(checkpointFile, ck);
-    } catch (const CheckpointError& e) {  // a run goes on without: the previous one stays
-      log << "WARNING: " << e.what() << "\n";
-      std::fprintf(stderr, "undex: warning: %s\n", e.what());
-      return;
+    } catch (const CheckpointError& e) {
+      log << "ERROR: " << e.what() << "\n";
+      log.flush();
+      const std::string kept =
+          lastCheckpoint ? fmt::format("the previous checkpoint {} is kept (continue with: undex run --restart {})",
+                                       lastCheckpoint->string(), lastCheckpoint->string())
+                         : "there is no earlier checkpoint";
+      return RunOutcome{4, "failed", fmt::format("{}; {}", e.what(), kept)};
     }
     lastCheckpoint = checkpointFile;
     lastCheckpointWall = elapsed();
     log << fmt::format("checkpoint at t = {:.6e} s, step {}: {}\n", sim.time(), sim.counters().steps,
                        checkpointFile.string());
     log.flush();
+    return std::nullopt;
   };
 
   InterruptGuard interrupt;  // before the first snapshot: once it exists, SIGINT checkpoints
@@ -326,7 +332,10 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
       const bool wallDue =
           c.output.checkpointWallSeconds > 0.0 && elapsed() - lastCheckpointWall >= c.output.checkpointWallSeconds;
       if (sim.time() < c.time.end && (sim.time() >= nextCheckpoint || wallDue)) {  // the end writes one anyway
-        saveCheckpoint();
+        if (auto failed = saveCheckpoint()) {
+          out = *failed;
+          break;
+        }
         nextCheckpoint = nextCheckpointTime(c, sim.time());
       }
       progress.update(sim.counters().steps, sim.time(), dt, (sim.time() - c.time.start) / span,
@@ -340,12 +349,15 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
   }
   progress.finish();
   if (diag) diag->finish(sim, initialPositions);
-  if (out.status != "unstable") saveCheckpoint();  // after an instability the last good one stays
-  if (out.status == "interrupted")
-    out.message += lastCheckpoint == checkpointFile
-                       ? fmt::format("; checkpoint {}; continue with: undex run --restart {}", checkpointFile.string(),
-                                     checkpointFile.string())
-                       : std::string("; no checkpoint could be written");
+  if (out.status != "unstable" && out.status != "failed") {  // after an instability the last good one stays
+    if (auto failed = saveCheckpoint()) {
+      if (out.status == "interrupted") failed->message = out.message + "; " + failed->message;
+      out = *failed;
+    } else if (out.status == "interrupted") {
+      out.message += fmt::format("; checkpoint {}; continue with: undex run --restart {}", checkpointFile.string(),
+                                 checkpointFile.string());
+    }
+  }
   const double wall = resumed.wallSeconds + elapsed();
   const auto end = sim.conservation();
   const auto& cnt = sim.counters();

@@ -19,9 +19,13 @@ struct RunOptions {
 };
 
 struct RunOutcome {
-  int exitCode = 0;       ///< 0 completed, 3 unstable, 128 + the signal when interrupted (130, 143)
-  std::string status;     ///< "completed", "stopped at time.max_steps", "unstable" or "interrupted"
-  std::string message;    ///< the diagnostic when unstable; when interrupted, where the checkpoint is
+  int exitCode = 0;     ///< 0 completed, 3 unstable, 4 failed, 128 + the signal when interrupted (130, 143)
+  /// "completed", "stopped at time.max_steps", "unstable", "interrupted" or "failed" (a
+  /// checkpoint could not be written; the run stops there)
+  std::string status;
+  /// The diagnostic when unstable; when interrupted, where the checkpoint is; when failed,
+  /// why and which earlier checkpoint is kept
+  std::string message;
 };
 
 /// Runs the case. The Simulation is built (and the case checked against its particles)

@@ -1,88 +1,29 @@
 // `undex run` as a process: SIGINT, then SIGTERM on the restarted run, each stop it with a
 // checkpoint and the conventional exit status (130, 143); restarting until it completes
 // gives, byte for byte, the snapshots and diagnostics of a run never stopped.
-#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "io/checkpoint.hpp"
-
-extern char** environ;
+#include "support/undex_process.hpp"
 
 namespace undex {
 namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kUndex = std::string(UNDEX_BINARY_DIR) + "/bin/undex";
-
-/// Starts `undex args...` with stdout and stderr to `log`.
-pid_t spawnUndex(const std::vector<std::string>& args, const fs::path& log) {
-  std::vector<std::string> all{kUndex};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, kUndex.c_str(), &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  return rc == 0 ? pid : -1;
-}
-
-/// The exit status, or 1000 + the signal that killed it.
-int exitStatus(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : 1000 + WTERMSIG(status); }
-
-int waitFor(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return exitStatus(status);
-}
-
-/// Waits until `file` exists, then sends `signal`; returns the child's exit status. Fails
-/// (status −1) if the child ends first or nothing appears within a minute.
-int signalWhen(pid_t pid, const fs::path& file, int signal) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (!fs::exists(file)) {
-    int status = 0;
-    if (waitpid(pid, &status, WNOHANG) == pid) {
-      ADD_FAILURE() << "undex ended (status " << exitStatus(status) << ") before " << file << " appeared";
-      return -1;
-    }
-    if (std::chrono::steady_clock::now() > deadline) {
-      kill(pid, SIGKILL);
-      waitFor(pid);
-      ADD_FAILURE() << file << " did not appear within a minute";
-      return -1;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  kill(pid, signal);
-  return waitFor(pid);
-}
-
-std::string slurp(const fs::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-nlohmann::json summary(const fs::path& dir) { return nlohmann::json::parse(slurp(dir / "summary.json")); }
+using testing::slurp;
+using testing::spawnUndex;
+using testing::summaryOf;
+using testing::signalWhen;
+using testing::waitFor;
 
 TEST(Interrupt, SignalsCheckpointAndRestartsEndByteForByteAsAnUninterruptedRun) {
   const fs::path root = fs::temp_directory_path() / fmt::format("undex_interrupt_{}", getpid());
@@ -114,7 +55,7 @@ TEST(Interrupt, SignalsCheckpointAndRestartsEndByteForByteAsAnUninterruptedRun) 
   EXPECT_GE(info.time, 1e-6);  // the step that wrote snapshot 1, or a later one
   EXPECT_LT(info.time, 4e-6);
   EXPECT_NO_THROW(readCheckpoint<2>(checkpoint));
-  EXPECT_EQ(summary(run)["status"], "interrupted");
+  EXPECT_EQ(summaryOf(run)["status"], "interrupted");
   EXPECT_NE(slurp(root / "first.log").find("undex run --restart " + checkpoint.string()), std::string::npos)
       << slurp(root / "first.log");
   ASSERT_FALSE(fs::exists(run / "snapshots" / "0003.csv"));
@@ -122,7 +63,7 @@ TEST(Interrupt, SignalsCheckpointAndRestartsEndByteForByteAsAnUninterruptedRun) 
   // SIGTERM on the restarted run, once it has written snapshot 3.
   const pid_t second = spawnUndex({"run", "--restart", checkpoint.string(), "--threads", "1", "-q"}, root / "second.log");
   ASSERT_EQ(signalWhen(second, run / "snapshots" / "0003.csv", SIGTERM), 143) << slurp(root / "second.log");
-  EXPECT_EQ(summary(run)["status"], "interrupted");
+  EXPECT_EQ(summaryOf(run)["status"], "interrupted");
 
   ASSERT_EQ(waitFor(spawnUndex({"run", "--restart", checkpoint.string(), "--threads", "1", "-q"}, root / "third.log")),
             0)
@@ -142,7 +83,7 @@ TEST(Interrupt, SignalsCheckpointAndRestartsEndByteForByteAsAnUninterruptedRun) 
   EXPECT_EQ(slurp(ref / "snapshots" / "0004.csv"), slurp(run / "snapshots" / "0004.csv"));
 
   // The summary covers the whole run: its numbers are the uninterrupted run's.
-  const nlohmann::json a = summary(ref), b = summary(run);
+  const nlohmann::json a = summaryOf(ref), b = summaryOf(run);
   for (const char* key : {"status", "particles", "steps", "end_time", "first_dt", "last_dt", "neighbour_pairs",
                           "mls_fallbacks", "interface_markers", "particles_cut_out", "wall_crossings", "snapshots",
                           "conservation", "explosives", "gauges"})

@@ -1,0 +1,113 @@
+// Helpers for tests that run the `undex` program as a child process: start it with extra
+// environment variables or a file-size limit, wait for it, read what it wrote.
+#pragma once
+
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+extern char** environ;
+
+namespace undex::testing {
+
+inline const std::string kUndex = std::string(UNDEX_BINARY_DIR) + "/bin/undex";
+
+/// How the child runs besides its arguments.
+struct ProcessOptions {
+  std::vector<std::string> env{};  ///< "NAME=value" added to this process's environment
+  /// RLIMIT_FSIZE [bytes], 0 for none: a write past it fails with EFBIG, as a full disk
+  /// fails with ENOSPC (SIGXFSZ is ignored, so the write returns the error).
+  rlim_t fileSizeLimit = 0;
+};
+
+/// Starts `undex args...` with stdout and stderr to `log`; returns its pid (−1 on failure).
+inline pid_t spawnUndex(const std::vector<std::string>& args, const std::filesystem::path& log,
+                        const ProcessOptions& options = {}) {
+  std::vector<std::string> argStore{kUndex};
+  argStore.insert(argStore.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : argStore) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  std::vector<std::string> envStore;
+  for (char** e = environ; *e != nullptr; ++e) envStore.emplace_back(*e);
+  envStore.insert(envStore.end(), options.env.begin(), options.env.end());
+  std::vector<char*> envp;
+  for (auto& e : envStore) envp.push_back(e.data());
+  envp.push_back(nullptr);
+
+  const pid_t pid = fork();
+  if (pid != 0) return pid;
+  // The child: only async-signal-safe calls until exec.
+  const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0 || dup2(fd, STDOUT_FILENO) < 0 || dup2(fd, STDERR_FILENO) < 0) _exit(127);
+  if (options.fileSizeLimit > 0) {
+    const rlimit limit{options.fileSizeLimit, options.fileSizeLimit};
+    signal(SIGXFSZ, SIG_IGN);
+    if (setrlimit(RLIMIT_FSIZE, &limit) != 0) _exit(127);
+  }
+  execve(kUndex.c_str(), argv.data(), envp.data());
+  _exit(127);
+}
+
+/// The exit status, or 1000 + the signal that killed it.
+inline int exitStatus(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : 1000 + WTERMSIG(status); }
+
+inline int waitFor(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return exitStatus(status);
+}
+
+/// Runs `undex args...` to its end; returns its exit status as exitStatus() does.
+inline int runUndex(const std::vector<std::string>& args, const std::filesystem::path& log,
+                    const ProcessOptions& options = {}) {
+  const pid_t pid = spawnUndex(args, log, options);
+  return pid > 0 ? waitFor(pid) : -1;
+}
+
+/// Waits until `file` exists, then sends `signal`; returns the child's exit status. Fails
+/// (status −1) if the child ends first or nothing appears within a minute.
+inline int signalWhen(pid_t pid, const std::filesystem::path& file, int signal) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!std::filesystem::exists(file)) {
+    int status = 0;
+    if (waitpid(pid, &status, WNOHANG) == pid) {
+      ADD_FAILURE() << "undex ended (status " << exitStatus(status) << ") before " << file << " appeared";
+      return -1;
+    }
+    if (std::chrono::steady_clock::now() > deadline) {
+      kill(pid, SIGKILL);
+      waitFor(pid);
+      ADD_FAILURE() << file << " did not appear within a minute";
+      return -1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  kill(pid, signal);
+  return waitFor(pid);
+}
+
+inline std::string slurp(const std::filesystem::path& f) {
+  std::ifstream in(f, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+inline nlohmann::json summaryOf(const std::filesystem::path& dir) {
+  return nlohmann::json::parse(slurp(dir / "summary.json"));
+}
+
+}  // namespace undex::testing
