@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -34,6 +35,40 @@ enum SnapshotFlag : unsigned {
   kIfExplosive = 4,   ///< only when the case has a detonating material
 };
 
+/// The values a field of a state may hold; a checkpoint is checked against them before a
+/// run continues from it (src/io/checkpoint.cpp). Integer fields are checked there too
+/// (ids unique, ids and materials those of the case), not by range.
+enum class FieldRange : std::uint8_t {
+  Finite,       ///< any finite number
+  Positive,     ///< finite and > 0
+  NonNegative,  ///< finite and >= 0
+  Fraction,     ///< in [0, 1]
+  NotNaN,       ///< any number but NaN: ±∞ mean "never" or "none yet" (t_light, peak_p)
+};
+
+inline bool inRange(FieldRange r, double v) {
+  switch (r) {
+    case FieldRange::Finite: return std::isfinite(v);
+    case FieldRange::Positive: return std::isfinite(v) && v > 0.0;
+    case FieldRange::NonNegative: return std::isfinite(v) && v >= 0.0;
+    case FieldRange::Fraction: return v >= 0.0 && v <= 1.0;
+    case FieldRange::NotNaN: return !std::isnan(v);
+  }
+  return false;
+}
+
+/// "be finite and > 0": what a value of the range must do, for messages.
+inline const char* rangeRule(FieldRange r) {
+  switch (r) {
+    case FieldRange::Finite: return "be finite";
+    case FieldRange::Positive: return "be finite and > 0";
+    case FieldRange::NonNegative: return "be finite and >= 0";
+    case FieldRange::Fraction: return "be in [0, 1]";
+    case FieldRange::NotNaN: return "not be NaN";
+  }
+  return "";
+}
+
 /// A field's entry in the registry.
 struct FieldInfo {
   std::string_view name;  ///< dataset (checkpoint) and snapshot name; a vector's components add their index
@@ -42,6 +77,7 @@ struct FieldInfo {
   double fill = 0.0;      ///< the value of new entries
   unsigned snapshot = 0;  ///< SnapshotFlag bits
   int digits = 10;        ///< significant digits in NNNN.csv (integers are written whole)
+  FieldRange range = FieldRange::Finite;  ///< the values it may hold (floating-point fields)
 
   /// "x0" for component 0 of x, "rho" for rho.
   std::string key() const {
@@ -109,24 +145,27 @@ struct Particles {
     constexpr unsigned kSnap = kInCsv | kInVtu;
     for (int k = 0; k < D; ++k) f(FieldInfo{.name = "x", .component = k}, ps.x[k]...);
     for (int k = 0; k < D; ++k) f(FieldInfo{.name = "v", .component = k}, ps.v[k]...);
-    f(FieldInfo{.name = "rho", .snapshot = kSnap}, ps.rho...);
+    f(FieldInfo{.name = "rho", .snapshot = kSnap, .range = FieldRange::Positive}, ps.rho...);
     f(FieldInfo{.name = "p", .snapshot = kSnap}, ps.p...);
     f(FieldInfo{.name = "e", .snapshot = kSnap}, ps.e...);
-    f(FieldInfo{.name = "h", .snapshot = kSnap}, ps.h...);
+    f(FieldInfo{.name = "h", .snapshot = kSnap, .range = FieldRange::Positive}, ps.h...);
     f(FieldInfo{.name = "mat", .snapshot = kSnap}, ps.mat...);
     f(FieldInfo{.name = "id", .snapshot = kInVtu}, ps.id...);
-    f(FieldInfo{.name = "burn", .fill = 1.0, .snapshot = kSnap | kIfExplosive, .digits = 6}, ps.burn...);
-    f(FieldInfo{.name = "m"}, ps.m...);
-    f(FieldInfo{.name = "c"}, ps.c...);
-    f(FieldInfo{.name = "t_light"}, ps.tLight...);
+    f(FieldInfo{.name = "burn", .fill = 1.0, .snapshot = kSnap | kIfExplosive, .digits = 6,
+                .range = FieldRange::Fraction},
+      ps.burn...);
+    f(FieldInfo{.name = "m", .range = FieldRange::Positive}, ps.m...);
+    f(FieldInfo{.name = "c", .range = FieldRange::NonNegative}, ps.c...);
+    f(FieldInfo{.name = "t_light", .range = FieldRange::NotNaN}, ps.tLight...);
     for (int k = 0; k < D; ++k) f(FieldInfo{.name = "a", .component = k, .role = R::Derivative}, ps.a[k]...);
     f(FieldInfo{.name = "drho", .role = R::Derivative}, ps.drho...);
     f(FieldInfo{.name = "de", .role = R::Derivative}, ps.de...);
     f(FieldInfo{.name = "dh", .role = R::Derivative}, ps.dh...);
-    f(FieldInfo{.name = "max_mu", .role = R::Derivative}, ps.maxMu...);
+    f(FieldInfo{.name = "max_mu", .role = R::Derivative, .range = FieldRange::NonNegative}, ps.maxMu...);
     f(FieldInfo{.name = "boundary_power", .role = R::Derivative}, ps.boundaryPower...);
     f(FieldInfo{.name = "fallback", .role = R::Derivative}, ps.fallback...);
-    f(FieldInfo{.name = "peak_p", .role = R::Diagnostic, .fill = -std::numeric_limits<double>::infinity()},
+    f(FieldInfo{.name = "peak_p", .role = R::Diagnostic, .fill = -std::numeric_limits<double>::infinity(),
+                .range = FieldRange::NotNaN},
       ps.peakP...);
     f(FieldInfo{.name = "peak_t", .role = R::Diagnostic}, ps.peakT...);
     for (int k = 0; k < D; ++k) f(FieldInfo{.name = "peak_x", .component = k, .role = R::Diagnostic}, ps.peakX[k]...);

@@ -4,7 +4,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
+#include <type_traits>
 
 #include "core/error.hpp"
 #include "core/version.hpp"
@@ -45,6 +47,43 @@ void checkHeader(const Hdf5File& f) {
     throw std::runtime_error(fmt::format("written by undex {}, this is undex {}; a run continues bit for bit only with "
                                          "the program that started it",
                                          version, kVersion));
+}
+
+/// Every floating-point field of the particles within its range (FieldInfo::range), mirror
+/// particles included; throws naming the dataset, the first entry outside and its particle.
+template <int D>
+void checkRanges(const Particles<D>& P) {
+  P.forEachField([&](const FieldInfo& field, const auto& v) {
+    if constexpr (std::is_floating_point_v<typename std::decay_t<decltype(v)>::value_type>) {
+      const auto bad = std::find_if(v.begin(), v.end(), [&](double x) { return !inRange(field.range, x); });
+      if (bad == v.end()) return;
+      const auto i = static_cast<std::size_t>(bad - v.begin());
+      const std::string who = i < P.nReal ? fmt::format("particle id {}", P.id[i]) : "a mirror particle";
+      throw std::runtime_error(fmt::format("particles/{}[{}] ({}) is {}; {} must {}", field.key(), i, who, *bad,
+                                           field.key(), rangeRule(field.range)));
+    }
+  });
+}
+
+void checkFinite(const std::string& dataset, const std::vector<double>& v) {
+  const auto bad = std::find_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); });
+  if (bad != v.end())
+    throw std::runtime_error(fmt::format("{}[{}] is {}; it must be finite", dataset, bad - v.begin(), *bad));
+}
+
+/// The scalars of the state that a step uses: the time, the last steps, the neighbour grid.
+template <class State>
+void checkScalars(const State& s) {
+  auto check = [](const char* name, double x, bool ok) {
+    if (!ok) throw std::runtime_error(fmt::format("attribute '{}' is {}, not a possible value", name, x));
+  };
+  check("time", s.t, std::isfinite(s.t));
+  check("dt_first", s.dtFirst, std::isfinite(s.dtFirst) && s.dtFirst > 0.0);
+  check("dt_last", s.dtLast, std::isfinite(s.dtLast) && s.dtLast >= 0.0);
+  check("boundary_power", s.boundaryPower, std::isfinite(s.boundaryPower));
+  check("boundary_work", s.boundaryWork, std::isfinite(s.boundaryWork));
+  check("cell_size", s.cellSize, std::isfinite(s.cellSize) && s.cellSize > 0.0);
+  check("cell_radius", s.cellRadius, std::isfinite(s.cellRadius) && s.cellRadius > 0.0);
 }
 
 Hdf5File openCheckpoint(const std::filesystem::path& file) {
@@ -189,13 +228,17 @@ Checkpoint<D> readCheckpoint(const std::filesystem::path& file) {
       throw std::runtime_error(fmt::format("particles/id: a real particle has id {}", ids.front()));
     if (const auto twice = std::adjacent_find(ids.begin(), ids.end()); twice != ids.end())
       throw std::runtime_error(fmt::format("particles/id: two real particles have id {}", *twice));
+    checkRanges(P);
 
     for (int k = 0; k < D; ++k) {
       s.markerX[k] = f.readArray<double>(fmt::format("interface/x{}", k));
       s.markerV[k] = f.readArray<double>(fmt::format("interface/v{}", k));
       if (s.markerX[k].size() != s.markerX[0].size() || s.markerV[k].size() != s.markerX[0].size())
         throw std::runtime_error("interface: the marker arrays differ in length");
+      checkFinite(fmt::format("interface/x{}", k), s.markerX[k]);
+      checkFinite(fmt::format("interface/v{}", k), s.markerV[k]);
     }
+    checkScalars(s);
 
     OutputProgress& o = c.output;
     o.nextSnapshot = f.attribute<std::uint64_t>("output", "next_snapshot");

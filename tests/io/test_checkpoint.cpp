@@ -8,8 +8,11 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <vector>
 
 #include "core/error.hpp"
 #include "core/version.hpp"
@@ -199,6 +202,66 @@ TEST(Checkpoint, UnusableCheckpointsNameTheFileAndTheReason) {
     EXPECT_EQ(e.key(), "time.end");
     EXPECT_NE(e.reason().find("cannot be changed on a restart"), std::string::npos) << e.what();
   }
+}
+
+// A checkpoint that reads back whole but holds a value no state can have (damaged before
+// it was written, or written by a bug) is refused before it goes into a Simulation: the
+// error names the file, the dataset, the entry and the particle.
+TEST(Checkpoint, UnphysicalValuesAreRefusedNamingTheDatasetAndTheParticle) {
+  const TempDir dir("checkpoint_unphysical");
+  const CaseSpec c = sepCase();
+  const Checkpoint<2> good = midRunCheckpoint(c);
+  const Particles<2>& P = good.state.particles;
+  const std::size_t mirror = P.nReal + 3;
+  ASSERT_LT(mirror, P.size());
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  auto of = [&](std::size_t i) { return i < P.nReal ? fmt::format("particle id {}", P.id[i]) : "a mirror particle"; };
+  struct Bad {
+    std::string dataset;  // under particles/
+    std::size_t index;
+    double value;
+    std::string is;  // the message: "... is <is>; <dataset> must <must>"
+    std::string must;
+  };
+  const std::vector<Bad> cases{
+      {"e", 7, nan, "nan", "be finite"},
+      {"rho", 11, -1.0, "-1", "be finite and > 0"},
+      {"h", 0, 0.0, "0", "be finite and > 0"},
+      {"p", mirror, inf, "inf", "be finite"},
+      {"burn", 5, 1.5, "1.5", "be in [0, 1]"},
+      {"t_light", 2, nan, "nan", "not be NaN"},
+      {"x1", 4, -inf, "-inf", "be finite"},
+      {"v0", mirror, nan, "nan", "be finite"},
+      {"m", 3, 0.0, "0", "be finite and > 0"},
+      {"c", 9, -2.0, "-2", "be finite and >= 0"},
+      {"peak_p", 1, nan, "nan", "not be NaN"},
+      {"de", 6, inf, "inf", "be finite"},
+  };
+  for (const Bad& bad : cases) {
+    Checkpoint<2> ck = good;
+    bool found = false;
+    ck.state.particles.forEachField([&](const FieldInfo& field, auto& v) {
+      if constexpr (std::is_floating_point_v<typename std::decay_t<decltype(v)>::value_type>)
+        if (field.key() == bad.dataset) v[bad.index] = bad.value, found = true;
+    });
+    ASSERT_TRUE(found) << bad.dataset;
+    const fs::path file = dir.path / "bad.h5";
+    writeCheckpoint(file, ck);
+    const std::string expected = fmt::format("checkpoint {}: particles/{}[{}] ({}) is {}; {} must {}", file.string(),
+                                             bad.dataset, bad.index, of(bad.index), bad.is, bad.dataset, bad.must);
+    try {
+      readCheckpoint<2>(file);
+      ADD_FAILURE() << "accepted: " << expected;
+    } catch (const CheckpointError& e) {
+      EXPECT_EQ(std::string(e.what()), expected);
+    }
+  }
+  // The values a run starts with are within range: ∞ lighting times of the inert water,
+  // −∞ peak pressures of particles that have not stepped yet.
+  Simulation<2> fresh(c);
+  const fs::path start = dir.path / "start.h5";
+  writeCheckpoint(start, Checkpoint<2>{kVersion, resolvedCaseToml(c), c.source, fresh.state(), {}});
+  EXPECT_NO_THROW(readCheckpoint<2>(start));
 }
 
 }  // namespace

@@ -8,6 +8,8 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -143,6 +145,38 @@ TEST(RunFaults, AFailedSnapshotStopsTheRunNamingTheFile) {
   EXPECT_TRUE(fs::exists(run / "snapshots" / "0001.csv"));
   EXPECT_FALSE(fs::exists(run / "snapshots" / "0002.csv"));
   EXPECT_FALSE(fs::exists(run / "snapshots" / "0002.csv.tmp"));
+}
+
+/// Every file under `dir` and its bytes.
+std::map<std::string, std::string> filesUnder(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& entry : fs::recursive_directory_iterator(dir))
+    if (entry.is_regular_file()) files[fs::relative(entry.path(), dir).string()] = slurp(entry.path());
+  return files;
+}
+
+TEST(RunFaults, AnUnphysicalCheckpointIsRefusedBeforeTheRestartWritesAnything) {
+  const TempDir dir("faults_unphysical");
+  const fs::path run = dir.path / "run";
+  ASSERT_EQ(runUndex(tntSlab(run, {"--set", "time.max_steps=200"}), dir.path / "first.log"), 0)
+      << slurp(dir.path / "first.log");
+  const fs::path checkpoint = run / "checkpoint.h5";
+  Checkpoint<1> ck = readCheckpoint<1>(checkpoint);
+  ck.state.particles.e[321] = std::numeric_limits<double>::quiet_NaN();
+  writeCheckpoint(checkpoint, ck);
+  const auto before = filesUnder(run);
+
+  const int status = runUndex({"run", "--restart", checkpoint.string(), "--set", "time.max_steps=0", "--threads", "1",
+                               "-q"},
+                              dir.path / "restart.log");
+  const std::string out = slurp(dir.path / "restart.log");
+  EXPECT_EQ(status, 2) << out;  // was 3: restored, logged, then unstable at the first step
+  EXPECT_NE(out.find(fmt::format("undex: error: checkpoint {}: particles/e[321] (particle id {}) is nan; e must be "
+                                 "finite",
+                                 checkpoint.string(), ck.state.particles.id[321])),
+            std::string::npos)
+      << out;
+  EXPECT_TRUE(filesUnder(run) == before) << "the restart wrote into " << run;
 }
 
 }  // namespace
