@@ -3,7 +3,8 @@ include(GoogleTest)
 
 file(GLOB_RECURSE UNDEX_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(undex_tests ${UNDEX_TEST_SOURCES})
-target_link_libraries(undex_tests PRIVATE undex_lib GTest::gtest GTest::gtest_main undex_warnings)
+# HDF5: tests/io/test_checkpoint.cpp edits a checkpoint in place to make an old-format one.
+target_link_libraries(undex_tests PRIVATE undex_lib GTest::gtest GTest::gtest_main HDF5::HDF5 undex_warnings)
 target_include_directories(undex_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(undex_tests PRIVATE UNDEX_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                            UNDEX_BINARY_DIR="${CMAKE_BINARY_DIR}")

@@ -36,7 +36,7 @@ std::vector<std::pair<std::string, std::uint64_t>> parseAppendedFiles(const std:
 }
 
 void checkHeader(const Hdf5File& f) {
-  const auto format = f.attribute<std::int64_t>(".", "format");
+  const auto format = f.uncheckedAttribute<std::int64_t>(".", "format");  // older formats have no digests
   if (format != kCheckpointFormat) {
     const char* older = " (written by an older undex: continue it with that version, or run the case again)";
     throw std::runtime_error(fmt::format("checkpoint format {}, this undex reads format {}{}", format,

@@ -15,8 +15,10 @@ namespace undex {
 /// The layout of the file (docs/outputs.md § checkpoint.h5); bumped when it changes.
 /// 2: the peak-pressure envelope moved into particles/ (peak_p, peak_t, peak_x0…, in
 /// memory order), ids stable (with gaps after a cut-out). 3: the step counters of
-/// individual time steps (sync_steps, particle_steps, wake_ups).
-inline constexpr std::int64_t kCheckpointFormat = 3;
+/// individual time steps (sync_steps, particle_steps, wake_ups). 4: the SHA-256 of every
+/// dataset (attribute sha256) and of every object's attributes (attributes_sha256), in
+/// place of the Fletcher-32 filter (datasets contiguous, not chunked).
+inline constexpr std::int64_t kCheckpointFormat = 4;
 
 /// Where the outputs of a run stand: what run.cpp keeps besides the Simulation, so that a
 /// restarted run writes what the uninterrupted one would have.

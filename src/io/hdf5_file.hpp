@@ -1,18 +1,28 @@
-// A small RAII layer over the HDF5 C API: one file, groups, 1-D datasets, scalar attributes.
+// A small RAII layer over the HDF5 C API: one file, groups, 1-D datasets, scalar attributes,
+// each dataset and each object's attributes with the SHA-256 of their values.
 #pragma once
 
 #include <hdf5.h>
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
+#include <map>
 #include <memory>
+#include <set>
 #include <span>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <utility>
 #include <vector>
+
+#include <fmt/format.h>
+
+#include "io/sha256.hpp"
 
 namespace undex {
 
@@ -66,8 +76,16 @@ hid_t hdf5Type() {
 /// HDF5 never writes to disk here. A write that fails at H5Fclose (a full disk) leaves
 /// HDF5 1.10 with a file id it can neither close nor forget: H5Fclose frees the file and
 /// fails, the id stays behind, and the library's exit cleanup crashes on it (HDF5 issue
-/// 2257, CVE-2020-10812; Debian 12 has 1.10.8). So a file to write is built with the core driver, without a
-/// backing store, and its image() is written out by the caller as ordinary bytes.
+/// 2257, CVE-2020-10812; Debian 12 has 1.10.8). So a file to write is built with the core
+/// driver, without a backing store, and its image() is written out by the caller as bytes.
+///
+/// Integrity: every dataset carries the attribute `sha256`, the SHA-256 of its values (the
+/// numbers' little-endian bytes; a text's bytes), and every object with attributes carries
+/// `attributes_sha256`, the SHA-256 of the others as lines `<name> <length> <value>\n` in
+/// name order (numbers in the shortest text that reads back to the same bits). Reading
+/// checks them: a damaged value throws naming its dataset or object. (HDF5's own Fletcher-32
+/// filter cannot tell a 16-bit word 0x0000 from 0xFFFF, and attributes have no checksum in
+/// the default file format.)
 class Hdf5File {
  public:
   /// An empty file in memory, named `name` (in HDF5's messages only); `sizeHint` [bytes]
@@ -90,8 +108,12 @@ class Hdf5File {
     return f;
   }
 
-  /// The bytes of a file made by createInMemory, as it stands: what a file on disk holds.
+  /// The bytes of a file made by createInMemory, what a file on disk holds. Call it once,
+  /// when everything is written: it adds the attributes' digests.
   std::vector<char> image() {
+    for (const auto& [object, texts] : attributeTexts_)
+      writeStringAttribute(object, kAttributesDigest, sha256Of(attributeLines(texts)));
+    attributeTexts_.clear();
     if (H5Fflush(file_.get(), H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error("cannot flush the file in memory");
     const ssize_t size = H5Fget_file_image(file_.get(), nullptr, 0);
     if (size <= 0) throw std::runtime_error("cannot take the image of the file in memory");
@@ -122,39 +144,31 @@ class Hdf5File {
   std::vector<std::string> members(const std::string& group) const {
     if (!exists(group)) throw std::runtime_error("group '" + group + "' is missing");
     std::vector<std::string> names;
-    const H5L_iterate_t collect = [](hid_t, const char* name, const H5L_info_t*, void* out) -> herr_t {
-      static_cast<std::vector<std::string>*>(out)->emplace_back(name);
-      return 0;
-    };
     hsize_t index = 0;
-    if (H5Literate_by_name(file_.get(), group.c_str(), H5_INDEX_NAME, H5_ITER_INC, &index, collect, &names,
+    if (H5Literate_by_name(file_.get(), group.c_str(), H5_INDEX_NAME, H5_ITER_INC, &index, collectLinkName, &names,
                            H5P_DEFAULT) < 0)
       throw std::runtime_error("cannot list group '" + group + "'");
     return names;
   }
 
-  /// A 1-D dataset, Fletcher-32 checksummed (a damaged one fails to read).
+  /// A 1-D dataset and its digest.
   template <class T>
   void writeArray(const std::string& path, std::span<const T> values) {
     const hsize_t n = values.size();
     const Hdf5Id space(H5Screate_simple(1, &n, nullptr), H5Sclose, "cannot make a dataspace for '" + path + "'");
-    const Hdf5Id dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "cannot make a property list for '" + path + "'");
-    if (n > 0) {
-      const hsize_t chunk = std::min<hsize_t>(n, hsize_t{1} << 20);
-      if (H5Pset_chunk(dcpl.get(), 1, &chunk) < 0 || H5Pset_fletcher32(dcpl.get()) < 0)
-        throw std::runtime_error("cannot set the checksum of '" + path + "'");
-    }
-    const Hdf5Id ds(H5Dcreate2(file_.get(), path.c_str(), hdf5Type<T>(), space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+    const Hdf5Id ds(H5Dcreate2(file_.get(), path.c_str(), hdf5Type<T>(), space.get(), H5P_DEFAULT, H5P_DEFAULT,
+                               H5P_DEFAULT),
                     H5Dclose, "cannot create dataset '" + path + "'");
     if (n > 0 && H5Dwrite(ds.get(), hdf5Type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
       throw std::runtime_error("cannot write dataset '" + path + "'");
+    writeStringAttribute(path, kDigest, digestOf(values));
   }
   template <class T>
   void writeArray(const std::string& path, const std::vector<T>& values) {
     writeArray(path, std::span<const T>(values));
   }
 
-  /// A 1-D dataset of exactly type T (no conversion).
+  /// A 1-D dataset of exactly type T (no conversion), checked against its digest.
   template <class T>
   std::vector<T> readArray(const std::string& path) const {
     const Hdf5Id ds = openDataset(path);
@@ -166,11 +180,12 @@ class Hdf5File {
       throw std::runtime_error("dataset '" + path + "' is not one-dimensional");
     std::vector<T> values(n);
     if (n > 0 && H5Dread(ds.get(), hdf5Type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
-      throw std::runtime_error("cannot read dataset '" + path + "' (damaged: its checksum fails)");
+      throw std::runtime_error("cannot read dataset '" + path + "'");
+    checkDigest(path, digestOf(std::span<const T>(values)));
     return values;
   }
 
-  /// A scalar string dataset (for long text; attributes are limited to 64 KiB).
+  /// A scalar string dataset (for long text; attributes are limited to 64 KiB) and its digest.
   void writeString(const std::string& path, const std::string& text) {
     const Hdf5Id type = stringType(text.size());
     const Hdf5Id space(H5Screate(H5S_SCALAR), H5Sclose, "cannot make a dataspace for '" + path + "'");
@@ -178,6 +193,7 @@ class Hdf5File {
                     H5Dclose, "cannot create dataset '" + path + "'");
     if (H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, paddedText(text).data()) < 0)
       throw std::runtime_error("cannot write dataset '" + path + "'");
+    writeStringAttribute(path, kDigest, sha256Of(text));
   }
   std::string readString(const std::string& path) const {
     const Hdf5Id ds = openDataset(path);
@@ -185,10 +201,12 @@ class Hdf5File {
     std::vector<char> buf = stringBuffer(type, "dataset '" + path + "'");
     if (H5Dread(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) < 0)
       throw std::runtime_error("cannot read dataset '" + path + "'");
-    return unpad(buf);
+    std::string text = unpad(buf);
+    checkDigest(path, sha256Of(text));
+    return text;
   }
 
-  /// Attribute `name` of the group or dataset `object`.
+  /// Attribute `name` of the group or dataset `object` (a number or a text).
   template <class T>
   void setAttribute(const std::string& object, const std::string& name, T value) {
     const Hdf5Id space(H5Screate(H5S_SCALAR), H5Sclose, "cannot make a dataspace");
@@ -197,19 +215,26 @@ class Hdf5File {
                    H5Aclose, "cannot create attribute '" + name + "' of '" + object + "'");
     if (H5Awrite(a.get(), hdf5Type<T>(), &value) < 0)
       throw std::runtime_error("cannot write attribute '" + name + "' of '" + object + "'");
+    attributeTexts_[object][name] = fmt::format("{}", value);
   }
   void setAttribute(const std::string& object, const std::string& name, const std::string& text) {
-    const Hdf5Id type = stringType(text.size());
-    const Hdf5Id space(H5Screate(H5S_SCALAR), H5Sclose, "cannot make a dataspace");
-    const Hdf5Id a(H5Acreate_by_name(file_.get(), object.c_str(), name.c_str(), type.get(), space.get(), H5P_DEFAULT,
-                                     H5P_DEFAULT, H5P_DEFAULT),
-                   H5Aclose, "cannot create attribute '" + name + "' of '" + object + "'");
-    if (H5Awrite(a.get(), type.get(), paddedText(text).data()) < 0)
-      throw std::runtime_error("cannot write attribute '" + name + "' of '" + object + "'");
+    writeStringAttribute(object, name, text);
+    attributeTexts_[object][name] = text;
   }
 
+  /// Attribute `name` of `object`, once the object's attributes matched their digest.
   template <class T>
   T attribute(const std::string& object, const std::string& name) const {
+    checkAttributes(object);
+    return uncheckedAttribute<T>(object, name);
+  }
+  std::string stringAttribute(const std::string& object, const std::string& name) const {
+    checkAttributes(object);
+    return uncheckedStringAttribute(object, name);
+  }
+  /// Without the digest: for the format number, which says whether the file has digests.
+  template <class T>
+  T uncheckedAttribute(const std::string& object, const std::string& name) const {
     const Hdf5Id a = openAttribute(object, name);
     checkType(Hdf5Id(H5Aget_type(a.get()), H5Tclose, "cannot read the type of attribute '" + name + "'"), hdf5Type<T>(),
               "attribute '" + name + "' of '" + object + "'");
@@ -218,16 +243,11 @@ class Hdf5File {
       throw std::runtime_error("cannot read attribute '" + name + "' of '" + object + "'");
     return value;
   }
-  std::string stringAttribute(const std::string& object, const std::string& name) const {
-    const Hdf5Id a = openAttribute(object, name);
-    const Hdf5Id type(H5Aget_type(a.get()), H5Tclose, "cannot read the type of attribute '" + name + "'");
-    std::vector<char> buf = stringBuffer(type, "attribute '" + name + "' of '" + object + "'");
-    if (H5Aread(a.get(), type.get(), buf.data()) < 0)
-      throw std::runtime_error("cannot read attribute '" + name + "' of '" + object + "'");
-    return unpad(buf);
-  }
 
  private:
+  static constexpr const char* kDigest = "sha256";
+  static constexpr const char* kAttributesDigest = "attributes_sha256";
+
   /// Silences HDF5's printing of its error stack for the life of the file: failures are
   /// reported by the exceptions instead.
   class QuietErrors {
@@ -247,6 +267,89 @@ class Hdf5File {
 
   Hdf5File() : quiet_(std::make_unique<QuietErrors>()) {}
 
+  /// The SHA-256 of the values as little-endian bytes, whatever this machine's order.
+  template <class T>
+  static std::string digestOf(std::span<const T> values) {
+    if constexpr (std::endian::native == std::endian::little || sizeof(T) == 1) {
+      return sha256Hex(std::as_bytes(values));
+    } else {
+      Sha256 h;
+      for (const T& x : values) {
+        auto bytes = std::bit_cast<std::array<std::byte, sizeof(T)>>(x);
+        std::reverse(bytes.begin(), bytes.end());
+        h.update(bytes);
+      }
+      return h.hex();
+    }
+  }
+  static std::string sha256Of(const std::string& text) { return sha256Hex(std::as_bytes(std::span(text))); }
+  /// The text the attributes' digest is taken of: `<name> <length> <value>\n`, by name.
+  static std::string attributeLines(const std::map<std::string, std::string>& texts) {
+    std::string lines;
+    for (const auto& [name, text] : texts) lines += fmt::format("{} {} {}\n", name, text.size(), text);
+    return lines;
+  }
+
+  void checkDigest(const std::string& path, const std::string& actual) const {
+    if (uncheckedStringAttribute(path, kDigest) != actual)
+      throw std::runtime_error("dataset '" + path + "' is damaged: its values do not match their SHA-256");
+  }
+  /// Reads every attribute of `object` but the digests, as setAttribute wrote their text,
+  /// and compares with attributes_sha256 (once per object).
+  void checkAttributes(const std::string& object) const {
+    if (checkedAttributes_.count(object) > 0) return;
+    if (object != "." && !exists(object)) throw std::runtime_error("'" + object + "' is missing");
+    std::vector<std::string> names;
+    hsize_t index = 0;
+    if (H5Aiterate_by_name(file_.get(), object.c_str(), H5_INDEX_NAME, H5_ITER_INC, &index, collectAttributeName,
+                           &names, H5P_DEFAULT) < 0)
+      throw std::runtime_error("cannot list the attributes of '" + object + "'");
+    std::map<std::string, std::string> texts;
+    for (const std::string& name : names)
+      if (name != kDigest && name != kAttributesDigest) texts[name] = attributeText(object, name);
+    if (uncheckedStringAttribute(object, kAttributesDigest) != sha256Of(attributeLines(texts)))
+      throw std::runtime_error("the attributes of '" + object + "' are damaged: they do not match their SHA-256");
+    checkedAttributes_.insert(object);
+  }
+  /// An attribute's value as setAttribute wrote its text: an 8-byte number or a text.
+  std::string attributeText(const std::string& object, const std::string& name) const {
+    const Hdf5Id a = openAttribute(object, name);
+    const Hdf5Id type(H5Aget_type(a.get()), H5Tclose, "cannot read the type of attribute '" + name + "'");
+    const H5T_class_t cls = H5Tget_class(type.get());
+    if (cls == H5T_STRING) return uncheckedStringAttribute(object, name);
+    if (cls == H5T_FLOAT) return fmt::format("{}", uncheckedAttribute<double>(object, name));
+    if (cls == H5T_INTEGER && H5Tget_sign(type.get()) == H5T_SGN_2)
+      return fmt::format("{}", uncheckedAttribute<std::int64_t>(object, name));
+    if (cls == H5T_INTEGER) return fmt::format("{}", uncheckedAttribute<std::uint64_t>(object, name));
+    throw std::runtime_error("attribute '" + name + "' of '" + object + "' has another type than expected");
+  }
+
+  void writeStringAttribute(const std::string& object, const std::string& name, const std::string& text) {
+    const Hdf5Id type = stringType(text.size());
+    const Hdf5Id space(H5Screate(H5S_SCALAR), H5Sclose, "cannot make a dataspace");
+    const Hdf5Id a(H5Acreate_by_name(file_.get(), object.c_str(), name.c_str(), type.get(), space.get(), H5P_DEFAULT,
+                                     H5P_DEFAULT, H5P_DEFAULT),
+                   H5Aclose, "cannot create attribute '" + name + "' of '" + object + "'");
+    if (H5Awrite(a.get(), type.get(), paddedText(text).data()) < 0)
+      throw std::runtime_error("cannot write attribute '" + name + "' of '" + object + "'");
+  }
+  std::string uncheckedStringAttribute(const std::string& object, const std::string& name) const {
+    const Hdf5Id a = openAttribute(object, name);
+    const Hdf5Id type(H5Aget_type(a.get()), H5Tclose, "cannot read the type of attribute '" + name + "'");
+    std::vector<char> buf = stringBuffer(type, "attribute '" + name + "' of '" + object + "'");
+    if (H5Aread(a.get(), type.get(), buf.data()) < 0)
+      throw std::runtime_error("cannot read attribute '" + name + "' of '" + object + "'");
+    return unpad(buf);
+  }
+
+  static herr_t collectLinkName(hid_t, const char* name, const H5L_info_t*, void* out) {
+    static_cast<std::vector<std::string>*>(out)->emplace_back(name);
+    return 0;
+  }
+  static herr_t collectAttributeName(hid_t, const char* name, const H5A_info_t*, void* out) {
+    static_cast<std::vector<std::string>*>(out)->emplace_back(name);
+    return 0;
+  }
   Hdf5Id openDataset(const std::string& path) const {
     if (!exists(path)) throw std::runtime_error("dataset '" + path + "' is missing");
     return Hdf5Id(H5Dopen2(file_.get(), path.c_str(), H5P_DEFAULT), H5Dclose, "cannot open dataset '" + path + "'");
@@ -282,6 +385,10 @@ class Hdf5File {
 
   std::unique_ptr<QuietErrors> quiet_;  // first: alive while the handles below close
   Hdf5Id file_;
+  /// Writing: the attributes set, by object and name, as text for their digest.
+  std::map<std::string, std::map<std::string, std::string>> attributeTexts_;
+  /// Reading: the objects whose attributes matched their digest.
+  mutable std::set<std::string> checkedAttributes_;
 };
 
 }  // namespace undex

@@ -6,8 +6,10 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -17,6 +19,7 @@
 #include "core/error.hpp"
 #include "core/version.hpp"
 #include "io/checkpoint.hpp"
+#include "io/hdf5_file.hpp"
 #include "sim/run.hpp"
 #include "support/run_case.hpp"
 #include "support/same_state.hpp"
@@ -166,6 +169,20 @@ TEST(Checkpoint, UnusableCheckpointsNameTheFileAndTheReason) {
 
   EXPECT_EQ(reason([&] { readCheckpoint<1>(good); }), "checkpoint " + good.string() + ": dimension 2, expected 1");
 
+  // A checkpoint of the format before (3: no digests) is refused by its format number.
+  const fs::path format3 = dir.path / "format3.h5";
+  writeCheckpoint(format3, ck);
+  {
+    const Hdf5Id f(H5Fopen(format3.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, "cannot open it");
+    const Hdf5Id a(H5Aopen(f.get(), "format", H5P_DEFAULT), H5Aclose, "no format");
+    const std::int64_t three = 3;
+    ASSERT_GE(H5Awrite(a.get(), H5T_NATIVE_INT64, &three), 0);
+  }
+  EXPECT_EQ(reason([&] { readCheckpointInfo(format3); }),
+            fmt::format("checkpoint {}: checkpoint format 3, this undex reads format {} (written by an older undex: "
+                        "continue it with that version, or run the case again)",
+                        format3.string(), kCheckpointFormat));
+
   ck.undexVersion = "0.0.1";
   const fs::path old = dir.path / "old.h5";
   writeCheckpoint(old, ck);
@@ -202,6 +219,68 @@ TEST(Checkpoint, UnusableCheckpointsNameTheFileAndTheReason) {
     EXPECT_EQ(e.key(), "time.end");
     EXPECT_NE(e.reason().find("cannot be changed on a restart"), std::string::npos) << e.what();
   }
+}
+
+std::string fileBytes(const fs::path& f) {
+  std::ifstream in(f, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::string bytesOf(double x) {
+  std::string b(sizeof x, '\0');
+  std::memcpy(b.data(), &x, sizeof x);
+  return b;
+}
+
+/// Where `pattern` is in `bytes`, checking that it is there once.
+std::size_t findOnce(const std::string& bytes, const std::string& pattern) {
+  const std::size_t at = bytes.find(pattern);
+  EXPECT_NE(at, std::string::npos);
+  EXPECT_EQ(bytes.find(pattern, at + 1), std::string::npos) << "the pattern is in the file twice";
+  return at;
+}
+
+// Damage that leaves every value in range, so that only a checksum can find it. Fletcher-32
+// (the format-3 checksum) sums 16-bit words modulo 65535, where 0x0000 and 0xFFFF are the
+// same: it accepted the first two; the attributes had no checksum at all.
+TEST(Checkpoint, DamagedBytesAreFoundByTheSha256OfTheirDatasetOrAttributes) {
+  const TempDir dir("checkpoint_damaged");
+  Checkpoint<2> ck = midRunCheckpoint(sepCase());
+  auto& e = ck.state.particles.e;
+  e[5] = 1234.5678901234567;  // a pattern found once in the file, around
+  e[6] = 0.0;                 // eight zero bytes
+  e[7] = 8765.4321098765;
+  const fs::path good = dir.path / "good.h5";
+  writeCheckpoint(good, ck);
+  const std::string bytes = fileBytes(good);
+  const std::size_t at = findOnce(bytes, bytesOf(e[5]) + bytesOf(e[6]) + bytesOf(e[7])) + 8;  // e[6]
+  auto damaged = [&](const std::string& name, std::size_t from, const std::string& with) {
+    std::string b = bytes;
+    b.replace(from, with.size(), with);
+    const fs::path f = dir.path / name;
+    std::ofstream(f, std::ios::binary) << b;
+    try {
+      readCheckpoint<2>(f);
+    } catch (const CheckpointError& err) {
+      return std::string(err.what());
+    }
+    return std::string("accepted");
+  };
+  const std::string e6 = "checkpoint " + (dir.path / "%").string() + ": dataset 'particles/e' is damaged: its values do "
+                         "not match their SHA-256";
+  auto expected = [&](const std::string& name, std::string what) { return what.replace(what.find('%'), 1, name); };
+
+  // One 16-bit word 0x0000 → 0xFFFF: e[6] = 3.2e-319, in range.
+  EXPECT_EQ(damaged("word.h5", at, "\xff\xff"), expected("word.h5", e6));
+  // The 8 bytes of 0xFF: e[6] = NaN (which the range check would refuse too, later).
+  EXPECT_EQ(damaged("nan.h5", at, std::string(8, '\xff')), expected("nan.h5", e6));
+  // The last step, one bit of its mantissa: 1 ulp off, in range.
+  const std::size_t dt = findOnce(bytes, bytesOf(ck.state.dtLast));
+  std::string flipped = bytesOf(ck.state.dtLast);
+  flipped[0] = static_cast<char>(flipped[0] ^ 1);
+  EXPECT_EQ(damaged("time.h5", dt, flipped),
+            "checkpoint " + (dir.path / "time.h5").string() + ": the attributes of '.' are damaged: they do not match "
+            "their SHA-256");
 }
 
 // A checkpoint that reads back whole but holds a value no state can have (damaged before
