@@ -4,10 +4,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
+#include <type_traits>
 
 #include "core/error.hpp"
 #include "core/version.hpp"
+#include "io/atomic_file.hpp"
 #include "io/hdf5_file.hpp"
 
 namespace undex {
@@ -33,7 +36,7 @@ std::vector<std::pair<std::string, std::uint64_t>> parseAppendedFiles(const std:
 }
 
 void checkHeader(const Hdf5File& f) {
-  const auto format = f.attribute<std::int64_t>(".", "format");
+  const auto format = f.uncheckedAttribute<std::int64_t>(".", "format");  // older formats have no digests
   if (format != kCheckpointFormat) {
     const char* older = " (written by an older undex: continue it with that version, or run the case again)";
     throw std::runtime_error(fmt::format("checkpoint format {}, this undex reads format {}{}", format,
@@ -44,6 +47,43 @@ void checkHeader(const Hdf5File& f) {
     throw std::runtime_error(fmt::format("written by undex {}, this is undex {}; a run continues bit for bit only with "
                                          "the program that started it",
                                          version, kVersion));
+}
+
+/// Every floating-point field of the particles within its range (FieldInfo::range), mirror
+/// particles included; throws naming the dataset, the first entry outside and its particle.
+template <int D>
+void checkRanges(const Particles<D>& P) {
+  P.forEachField([&](const FieldInfo& field, const auto& v) {
+    if constexpr (std::is_floating_point_v<typename std::decay_t<decltype(v)>::value_type>) {
+      const auto bad = std::find_if(v.begin(), v.end(), [&](double x) { return !inRange(field.range, x); });
+      if (bad == v.end()) return;
+      const auto i = static_cast<std::size_t>(bad - v.begin());
+      const std::string who = i < P.nReal ? fmt::format("particle id {}", P.id[i]) : "a mirror particle";
+      throw std::runtime_error(fmt::format("particles/{}[{}] ({}) is {}; {} must {}", field.key(), i, who, *bad,
+                                           field.key(), rangeRule(field.range)));
+    }
+  });
+}
+
+void checkFinite(const std::string& dataset, const std::vector<double>& v) {
+  const auto bad = std::find_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); });
+  if (bad != v.end())
+    throw std::runtime_error(fmt::format("{}[{}] is {}; it must be finite", dataset, bad - v.begin(), *bad));
+}
+
+/// The scalars of the state that a step uses: the time, the last steps, the neighbour grid.
+template <class State>
+void checkScalars(const State& s) {
+  auto check = [](const char* name, double x, bool ok) {
+    if (!ok) throw std::runtime_error(fmt::format("attribute '{}' is {}, not a possible value", name, x));
+  };
+  check("time", s.t, std::isfinite(s.t));
+  check("dt_first", s.dtFirst, std::isfinite(s.dtFirst) && s.dtFirst > 0.0);
+  check("dt_last", s.dtLast, std::isfinite(s.dtLast) && s.dtLast >= 0.0);
+  check("boundary_power", s.boundaryPower, std::isfinite(s.boundaryPower));
+  check("boundary_work", s.boundaryWork, std::isfinite(s.boundaryWork));
+  check("cell_size", s.cellSize, std::isfinite(s.cellSize) && s.cellSize > 0.0);
+  check("cell_radius", s.cellRadius, std::isfinite(s.cellRadius) && s.cellRadius > 0.0);
 }
 
 Hdf5File openCheckpoint(const std::filesystem::path& file) {
@@ -73,58 +113,69 @@ CheckpointInfo readCheckpointInfo(const std::filesystem::path& file) {
   }
 }
 
+namespace {
+
+/// The bytes of the checkpoint file (see Hdf5File on why it is built in memory).
+template <int D>
+std::vector<char> checkpointImage(const std::filesystem::path& file, const Checkpoint<D>& c) {
+  const auto& s = c.state;
+  std::size_t expected = c.caseToml.size() + (std::size_t{1} << 16);  // the arrays, and room for the rest
+  s.particles.forEachField([&](const FieldInfo&, const auto& v) { expected += v.size() * sizeof(v[0]); });
+  Hdf5File f = Hdf5File::createInMemory(file.string(), expected);
+  f.setAttribute(".", "format", kCheckpointFormat);
+  f.setAttribute(".", "undex_version", c.undexVersion);
+  f.setAttribute(".", "dimension", std::int64_t{D});
+  f.setAttribute(".", "time", s.t);
+  f.setAttribute(".", "dt_first", s.dtFirst);
+  f.setAttribute(".", "dt_last", s.dtLast);
+  f.setAttribute(".", "boundary_power", s.boundaryPower);
+  f.setAttribute(".", "boundary_work", s.boundaryWork);
+  f.setAttribute(".", "cell_size", s.cellSize);
+  f.setAttribute(".", "cell_radius", s.cellRadius);
+  f.setAttribute(".", "steps", std::int64_t{s.counters.steps});
+  f.setAttribute(".", "pairs", std::uint64_t{s.counters.pairs});
+  f.setAttribute(".", "fallbacks", std::uint64_t{s.counters.fallbacks});
+  f.setAttribute(".", "wall_crossings", std::uint64_t{s.counters.wallCrossings});
+  f.setAttribute(".", "sync_steps", std::int64_t{s.counters.syncSteps});
+  f.setAttribute(".", "particle_steps", std::uint64_t{s.counters.particleSteps});
+  f.setAttribute(".", "wake_ups", std::uint64_t{s.counters.wakeUps});
+  f.setAttribute(".", "cut_count", std::uint64_t{s.cutCount});
+  f.writeString("case_toml", c.caseToml);
+  f.writeString("case_source", c.caseSource);
+
+  f.createGroup("particles");
+  f.setAttribute("particles", "n_real", std::uint64_t{s.particles.nReal});
+  s.particles.forEachField(
+      [&](const FieldInfo& field, const auto& v) { f.writeArray("particles/" + field.key(), v); });
+
+  f.createGroup("interface");
+  for (int k = 0; k < D; ++k) {
+    f.writeArray(fmt::format("interface/x{}", k), s.markerX[k]);
+    f.writeArray(fmt::format("interface/v{}", k), s.markerV[k]);
+  }
+
+  const OutputProgress& o = c.output;
+  f.createGroup("output");
+  f.setAttribute("output", "next_snapshot", std::uint64_t{o.nextSnapshot});
+  f.setAttribute("output", "wall_seconds", o.wallSeconds);
+  f.setAttribute("output", "restarts", std::int64_t{o.restarts});
+  f.writeArray("output/snapshot_times", o.snapshotTimes);
+  f.writeString("output/appended_files", appendedFilesText(o.appendedFiles));
+  f.createGroup("output/accumulators");
+  for (const auto& [name, values] : o.accumulators) f.writeArray("output/accumulators/" + name, values);
+  return f.image();
+}
+
+}  // namespace
+
 template <int D>
 void writeCheckpoint(const std::filesystem::path& file, const Checkpoint<D>& c) {
-  const std::filesystem::path tmp = file.string() + ".tmp";
   try {
-    Hdf5File f = Hdf5File::create(tmp);
-    const auto& s = c.state;
-    f.setAttribute(".", "format", kCheckpointFormat);
-    f.setAttribute(".", "undex_version", c.undexVersion);
-    f.setAttribute(".", "dimension", std::int64_t{D});
-    f.setAttribute(".", "time", s.t);
-    f.setAttribute(".", "dt_first", s.dtFirst);
-    f.setAttribute(".", "dt_last", s.dtLast);
-    f.setAttribute(".", "boundary_power", s.boundaryPower);
-    f.setAttribute(".", "boundary_work", s.boundaryWork);
-    f.setAttribute(".", "cell_size", s.cellSize);
-    f.setAttribute(".", "cell_radius", s.cellRadius);
-    f.setAttribute(".", "steps", std::int64_t{s.counters.steps});
-    f.setAttribute(".", "pairs", std::uint64_t{s.counters.pairs});
-    f.setAttribute(".", "fallbacks", std::uint64_t{s.counters.fallbacks});
-    f.setAttribute(".", "wall_crossings", std::uint64_t{s.counters.wallCrossings});
-    f.setAttribute(".", "sync_steps", std::int64_t{s.counters.syncSteps});
-    f.setAttribute(".", "particle_steps", std::uint64_t{s.counters.particleSteps});
-    f.setAttribute(".", "wake_ups", std::uint64_t{s.counters.wakeUps});
-    f.setAttribute(".", "cut_count", std::uint64_t{s.cutCount});
-    f.writeString("case_toml", c.caseToml);
-    f.writeString("case_source", c.caseSource);
-
-    f.createGroup("particles");
-    f.setAttribute("particles", "n_real", std::uint64_t{s.particles.nReal});
-    s.particles.forEachField(
-        [&](const FieldInfo& field, const auto& v) { f.writeArray("particles/" + field.key(), v); });
-
-    f.createGroup("interface");
-    for (int k = 0; k < D; ++k) {
-      f.writeArray(fmt::format("interface/x{}", k), s.markerX[k]);
-      f.writeArray(fmt::format("interface/v{}", k), s.markerV[k]);
-    }
-
-    const OutputProgress& o = c.output;
-    f.createGroup("output");
-    f.setAttribute("output", "next_snapshot", std::uint64_t{o.nextSnapshot});
-    f.setAttribute("output", "wall_seconds", o.wallSeconds);
-    f.setAttribute("output", "restarts", std::int64_t{o.restarts});
-    f.writeArray("output/snapshot_times", o.snapshotTimes);
-    f.writeString("output/appended_files", appendedFilesText(o.appendedFiles));
-    f.createGroup("output/accumulators");
-    for (const auto& [name, values] : o.accumulators) f.writeArray("output/accumulators/" + name, values);
-    f.close();
-    std::filesystem::rename(tmp, file);
-  } catch (const std::exception& e) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
+    const std::vector<char> image = checkpointImage(file, c);
+    AtomicFile out(file);
+    out.stream().write(image.data(), static_cast<std::streamsize>(image.size()));
+    out.commit();
+  } catch (const std::exception& e) {  // the .tmp is gone, the previous checkpoint untouched
     throw CheckpointError(file.string(), std::string("cannot write it: ") + e.what());
   }
 }
@@ -177,13 +228,17 @@ Checkpoint<D> readCheckpoint(const std::filesystem::path& file) {
       throw std::runtime_error(fmt::format("particles/id: a real particle has id {}", ids.front()));
     if (const auto twice = std::adjacent_find(ids.begin(), ids.end()); twice != ids.end())
       throw std::runtime_error(fmt::format("particles/id: two real particles have id {}", *twice));
+    checkRanges(P);
 
     for (int k = 0; k < D; ++k) {
       s.markerX[k] = f.readArray<double>(fmt::format("interface/x{}", k));
       s.markerV[k] = f.readArray<double>(fmt::format("interface/v{}", k));
       if (s.markerX[k].size() != s.markerX[0].size() || s.markerV[k].size() != s.markerX[0].size())
         throw std::runtime_error("interface: the marker arrays differ in length");
+      checkFinite(fmt::format("interface/x{}", k), s.markerX[k]);
+      checkFinite(fmt::format("interface/v{}", k), s.markerV[k]);
     }
+    checkScalars(s);
 
     OutputProgress& o = c.output;
     o.nextSnapshot = f.attribute<std::uint64_t>("output", "next_snapshot");

@@ -23,7 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::slurp;
 using testing::spawnUndex;
-using testing::summary;
+using testing::summaryOf;
 using testing::waitFor;
 
 const std::string kCases = std::string(UNDEX_SOURCE_DIR) + "/cases/";
@@ -119,7 +119,7 @@ TEST_F(RunOutputDir, ADirectoryHoldingAnotherCasesRunIsRefusedUnlessOverwrite) {
   EXPECT_EQ(differences(filesUnder(dir), before), std::vector<std::string>{}) << "a refused run writes nothing";
 
   ASSERT_EQ(undex(sodRun(dir, {"--overwrite"})), 0) << output();
-  EXPECT_EQ(summary(dir)["case"], "sod");
+  EXPECT_EQ(summaryOf(dir)["case"], "sod");
   // Exactly a fresh Sod run's files, and the user's.
   const fs::path fresh = root_ / "fresh";
   ASSERT_EQ(undex(sodRun(fresh)), 0) << output();
@@ -156,7 +156,7 @@ TEST_F(RunOutputDir, ARestartIntoAnotherDirectoryCopiesTheRunUpToItsCheckpoint) 
   ASSERT_EQ(undex(sepRun(ref)), 0) << output();
   // Stopped after 50 of 142 steps, between snapshots 1 (step 33) and 2 (step 71).
   ASSERT_EQ(undex(sepRun(a, {"--set", "time.max_steps=50"})), 0) << output();
-  ASSERT_EQ(summary(a)["status"], "stopped at time.max_steps");
+  ASSERT_EQ(summaryOf(a)["status"], "stopped at time.max_steps");
   ASSERT_TRUE(fs::exists(a / "snapshots" / "0001.csv"));
   ASSERT_FALSE(fs::exists(a / "snapshots" / "0002.csv"));
   const auto aBefore = filesUnder(a);
@@ -177,7 +177,7 @@ TEST_F(RunOutputDir, ARestartIntoAnotherDirectoryCopiesTheRunUpToItsCheckpoint) 
     ++compared;
   }
   EXPECT_GE(compared, 20);  // 5 snapshots in two formats, index.csv, the pvd, 10 diagnostics
-  EXPECT_EQ(summary(b)["snapshots"], 5);
+  EXPECT_EQ(summaryOf(b)["snapshots"], 5);
   const std::string log = bFiles.at("undex.log");
   EXPECT_EQ(log.find(aBefore.at("undex.log")), 0u) << "B's log goes on from A's:\n" << log;
   EXPECT_NE(log.find("restart 1 of case sep_cylinder"), std::string::npos) << log;
@@ -208,7 +208,7 @@ TEST_F(RunOutputDir, AKilledRunsTemporaryFilesAreRemovedAtTheNextStart) {
   EXPECT_FALSE(fs::exists(dir / "snapshots" / "0001.csv.tmp"));
   EXPECT_FALSE(fs::exists(dir / "checkpoint.h5.tmp"));
   EXPECT_TRUE(fs::exists(dir / "snapshots" / "mine.tmp"));
-  EXPECT_EQ(summary(dir)["status"], "stopped at time.max_steps");
+  EXPECT_EQ(summaryOf(dir)["status"], "stopped at time.max_steps");
 
   // A fresh run that goes unstable at its first step, so writes no checkpoint of its own.
   writeFile(dir / "checkpoint.h5.tmp", "\x89HDF\r\n half a checkpoint");

@@ -18,10 +18,11 @@ namespace undex {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::signalWhen;
+
 using testing::slurp;
 using testing::spawnUndex;
-using testing::summary;
+using testing::summaryOf;
+using testing::signalWhen;
 using testing::waitFor;
 
 TEST(Interrupt, SignalsCheckpointAndRestartsEndByteForByteAsAnUninterruptedRun) {
@@ -54,7 +55,7 @@ TEST(Interrupt, SignalsCheckpointAndRestartsEndByteForByteAsAnUninterruptedRun) 
   EXPECT_GE(info.time, 1e-6);  // the step that wrote snapshot 1, or a later one
   EXPECT_LT(info.time, 4e-6);
   EXPECT_NO_THROW(readCheckpoint<2>(checkpoint));
-  EXPECT_EQ(summary(run)["status"], "interrupted");
+  EXPECT_EQ(summaryOf(run)["status"], "interrupted");
   EXPECT_NE(slurp(root / "first.log").find("undex run --restart " + checkpoint.string()), std::string::npos)
       << slurp(root / "first.log");
   ASSERT_FALSE(fs::exists(run / "snapshots" / "0003.csv"));
@@ -62,7 +63,7 @@ TEST(Interrupt, SignalsCheckpointAndRestartsEndByteForByteAsAnUninterruptedRun) 
   // SIGTERM on the restarted run, once it has written snapshot 3.
   const pid_t second = spawnUndex({"run", "--restart", checkpoint.string(), "--threads", "1", "-q"}, root / "second.log");
   ASSERT_EQ(signalWhen(second, run / "snapshots" / "0003.csv", SIGTERM), 143) << slurp(root / "second.log");
-  EXPECT_EQ(summary(run)["status"], "interrupted");
+  EXPECT_EQ(summaryOf(run)["status"], "interrupted");
 
   ASSERT_EQ(waitFor(spawnUndex({"run", "--restart", checkpoint.string(), "--threads", "1", "-q"}, root / "third.log")),
             0)
@@ -82,7 +83,7 @@ TEST(Interrupt, SignalsCheckpointAndRestartsEndByteForByteAsAnUninterruptedRun) 
   EXPECT_EQ(slurp(ref / "snapshots" / "0004.csv"), slurp(run / "snapshots" / "0004.csv"));
 
   // The summary covers the whole run: its numbers are the uninterrupted run's.
-  const nlohmann::json a = summary(ref), b = summary(run);
+  const nlohmann::json a = summaryOf(ref), b = summaryOf(run);
   for (const char* key : {"status", "particles", "steps", "end_time", "first_dt", "last_dt", "neighbour_pairs",
                           "mls_fallbacks", "interface_markers", "particles_cut_out", "wall_crossings", "snapshots",
                           "conservation", "explosives", "gauges"})

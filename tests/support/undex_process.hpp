@@ -1,15 +1,15 @@
-// Helpers for tests that run the `undex` binary as a process: start it, wait for it,
-// signal it, and read what it wrote.
+// Helpers for tests that run the `undex` program as a child process: start it with extra
+// environment variables or a file-size limit, wait for it, read what it wrote.
 #pragma once
 
-#include <fcntl.h>
-#include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -17,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 extern char** environ;
@@ -25,21 +26,41 @@ namespace undex::testing {
 
 inline const std::string kUndex = std::string(UNDEX_BINARY_DIR) + "/bin/undex";
 
-/// Starts `undex args...` with stdout and stderr to `log`; −1 if it cannot start.
-inline pid_t spawnUndex(const std::vector<std::string>& args, const std::filesystem::path& log) {
-  std::vector<std::string> all{kUndex};
-  all.insert(all.end(), args.begin(), args.end());
+/// How the child runs besides its arguments.
+struct ProcessOptions {
+  std::vector<std::string> env{};  ///< "NAME=value" added to this process's environment
+  /// RLIMIT_FSIZE [bytes], 0 for none: a write past it fails with EFBIG, as a full disk
+  /// fails with ENOSPC (SIGXFSZ is ignored, so the write returns the error).
+  rlim_t fileSizeLimit = 0;
+};
+
+/// Starts `undex args...` with stdout and stderr to `log`; returns its pid (−1 on failure).
+inline pid_t spawnUndex(const std::vector<std::string>& args, const std::filesystem::path& log,
+                        const ProcessOptions& options = {}) {
+  std::vector<std::string> argStore{kUndex};
+  argStore.insert(argStore.end(), args.begin(), args.end());
   std::vector<char*> argv;
-  for (auto& a : all) argv.push_back(a.data());
+  for (auto& a : argStore) argv.push_back(a.data());
   argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, kUndex.c_str(), &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  return rc == 0 ? pid : -1;
+  std::vector<std::string> envStore;
+  for (char** e = environ; *e != nullptr; ++e) envStore.emplace_back(*e);
+  envStore.insert(envStore.end(), options.env.begin(), options.env.end());
+  std::vector<char*> envp;
+  for (auto& e : envStore) envp.push_back(e.data());
+  envp.push_back(nullptr);
+
+  const pid_t pid = fork();
+  if (pid != 0) return pid;
+  // The child: only async-signal-safe calls until exec.
+  const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0 || dup2(fd, STDOUT_FILENO) < 0 || dup2(fd, STDERR_FILENO) < 0) _exit(127);
+  if (options.fileSizeLimit > 0) {
+    const rlimit limit{options.fileSizeLimit, options.fileSizeLimit};
+    signal(SIGXFSZ, SIG_IGN);
+    if (setrlimit(RLIMIT_FSIZE, &limit) != 0) _exit(127);
+  }
+  execve(kUndex.c_str(), argv.data(), envp.data());
+  _exit(127);
 }
 
 /// The exit status, or 1000 + the signal that killed it.
@@ -49,6 +70,13 @@ inline int waitFor(pid_t pid) {
   int status = 0;
   waitpid(pid, &status, 0);
   return exitStatus(status);
+}
+
+/// Runs `undex args...` to its end; returns its exit status as exitStatus() does.
+inline int runUndex(const std::vector<std::string>& args, const std::filesystem::path& log,
+                    const ProcessOptions& options = {}) {
+  const pid_t pid = spawnUndex(args, log, options);
+  return pid > 0 ? waitFor(pid) : -1;
 }
 
 /// Waits until `file` exists, then sends `signal`; returns the child's exit status. Fails
@@ -73,13 +101,12 @@ inline int signalWhen(pid_t pid, const std::filesystem::path& file, int signal) 
   return waitFor(pid);
 }
 
-/// The whole file, as bytes.
 inline std::string slurp(const std::filesystem::path& f) {
   std::ifstream in(f, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-inline nlohmann::json summary(const std::filesystem::path& dir) {
+inline nlohmann::json summaryOf(const std::filesystem::path& dir) {
   return nlohmann::json::parse(slurp(dir / "summary.json"));
 }
 
