@@ -23,6 +23,7 @@
 #include "sim/run.hpp"
 #include "support/run_case.hpp"
 #include "support/same_state.hpp"
+#include "support/temp_dir.hpp"
 
 namespace undex {
 namespace {
@@ -31,19 +32,7 @@ namespace fs = std::filesystem;
 using testing::expectSameBits;
 using testing::expectSameState;
 
-/// A fresh directory for one test, removed after.
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& name)
-      : path(fs::temp_directory_path() / fmt::format("undex_{}_{}", name, getpid())) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
+using testing::TempDir;
 
 // Global steps: the fixture counts steps (a step of individual time steps is a big step of
 // many time levels; IndividualSteps.RestartAtASynchronisationContinuesBitForBit covers those).

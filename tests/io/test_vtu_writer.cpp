@@ -14,21 +14,14 @@
 
 #include "io/snapshot_outputs.hpp"
 #include "io/vtu_writer.hpp"
+#include "support/temp_dir.hpp"
 
 namespace undex {
 namespace {
 
 namespace fs = std::filesystem;
 
-/// A fresh directory for one test, removed at the end.
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& name) : path(fs::temp_directory_path() / ("undex_test_vtu_" + name)) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
+using testing::TempDir;
 
 /// What read_vtu.py prints for `file`. Fails the test (not skips it) when VTK is missing.
 nlohmann::json readWithVtk(const fs::path& file) {

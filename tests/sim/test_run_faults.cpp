@@ -17,6 +17,7 @@
 
 #include "io/checkpoint.hpp"
 #include "support/undex_process.hpp"
+#include "support/temp_dir.hpp"
 
 namespace undex {
 namespace {
@@ -26,19 +27,7 @@ using testing::runUndex;
 using testing::slurp;
 using testing::summaryOf;
 
-/// A fresh directory for one test, removed after.
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& name)
-      : path(fs::temp_directory_path() / fmt::format("undex_{}_{}", name, getpid())) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
+using testing::TempDir;
 
 /// The TNT slab to 4 µs, CSV snapshots every µs (~1 s on one thread): a checkpoint of
 /// 230 kB, snapshots of at most 64 kB.
