@@ -225,9 +225,10 @@ double Simulation<D>::stepIndividual(double tTarget) {
   const double t0 = t_;
   blocks_.startBigStep(n, dtBig);
   for (std::size_t i = 0; i < n; ++i) length_[i] = blocks_.lengthFor(ownStep_[i], 0);
-  ownLength_.assign(length_.begin(), length_.begin() + static_cast<long>(n));
+  // A big step cut short by the output time has fewer rungs: not representative, no census.
+  if (!reaches) ownLength_.assign(length_.begin(), length_.begin() + static_cast<long>(n));
   limitSteps(ActiveSpan::everyone());
-  if (!reaches)  // a big step cut short by the output time has fewer rungs: not representative
+  if (!reaches)
     takeRungCensus(census_, t0, dtBig, BlockSteps<D>::kTicks, ownLength_, length_, P_.mat, n, opt_.viscosity.alpha.size(),
                    [&](std::size_t i) { return particleStep(P_, opt_.viscosity, limits_, burnSpeed_, i).limit; });
   for (std::size_t i = 0; i < n; ++i) blocks_.open(P_, i, length_[i]);
