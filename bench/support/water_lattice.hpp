@@ -94,9 +94,7 @@ Particles<D> waterLattice(std::size_t n, int alpha, std::uint64_t seed = 2024060
 inline RhsOptions waterOptions(int alpha) {
   RhsOptions opt;
   opt.alpha = alpha;
-  opt.viscosity.alpha = {0.5};
-  opt.viscosity.beta = {2.0};
-  opt.viscosity.eta = {0.01};
+  opt.setViscosity({.alpha = {0.5}, .beta = {2.0}, .eta = {0.01}});
   return opt;
 }
 

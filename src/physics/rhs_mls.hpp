@@ -1,6 +1,7 @@
 // The paper's MLS right-hand side (Eq. 6 with DESIGN §2's signs), one gather pass per particle.
 #pragma once
 
+#include <cassert>
 #include <cmath>
 #include <numbers>
 
@@ -158,7 +159,8 @@ RhsStats computeRhsMls(Particles<D>& P, const CellList<D>& cells, const RhsOptio
   RhsStats st;
   std::size_t pairs = 0, fallbacks = 0;
   const auto n = static_cast<long>(active.size(P.nReal));
-  const ViscosityPairs visc(opt.viscosity);
+  const ViscosityPairs& visc = opt.viscosityPairs;
+  assert(visc.materials() == opt.viscosity.alpha.size() && "RhsOptions::setViscosity not called");
   // Dynamic chunks: a particle's cost grows with its h (the expanding products have many
   // more candidates than the water). Each particle still owns its sums, so the result
   // does not depend on the schedule or the thread count.

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <span>
@@ -120,7 +121,8 @@ class ConservativeMlsRhs {
       }
       anyIll_ = any != 0;
     }
-    const ViscosityPairs visc(opt.viscosity);
+    const ViscosityPairs& visc = opt.viscosityPairs;
+    assert(visc.materials() == opt.viscosity.alpha.size() && "RhsOptions::setViscosity not called");
     const auto nActive = static_cast<long>(active.size(P.nReal));
     recorded_ = record_;
     if (recorded_) {

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <utility>
 
 #include "physics/viscosity.hpp"
 
@@ -18,6 +19,13 @@ struct RhsOptions {
   /// (SolverSpec::hSamplingFloor; 0: off).
   double hSamplingFloor = 0.0;
   ViscosityTable viscosity;
+  /// The pair means of `viscosity`, which the passes read (set by setViscosity).
+  ViscosityPairs viscosityPairs;
+
+  void setViscosity(ViscosityTable table) {
+    viscosity = std::move(table);
+    viscosityPairs = ViscosityPairs(viscosity);
+  }
 };
 
 /// The real particles a right-hand-side pass updates: all of them (global time steps), or

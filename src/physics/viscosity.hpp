@@ -13,13 +13,15 @@ struct ViscosityTable {
   std::vector<double> alpha, beta, eta;
 };
 
-/// The pair means of a ViscosityTable for every pair of materials, resolved once per pass
-/// so the inner loop reads one entry instead of six.
+/// The pair means of a ViscosityTable for every pair of materials, resolved once at set-up
+/// (RhsOptions::setViscosity) so the inner loop reads one entry instead of six, and no
+/// pass builds a table of its own.
 class ViscosityPairs {
  public:
   struct Coefficients {
     double alpha = 0.0, beta = 0.0, eta = 0.0;
   };
+  ViscosityPairs() = default;
   explicit ViscosityPairs(const ViscosityTable& t) : n_(t.alpha.size()), pairs_(n_ * n_) {
     for (std::size_t a = 0; a < n_; ++a)
       for (std::size_t b = 0; b < n_; ++b)
@@ -29,9 +31,10 @@ class ViscosityPairs {
   const Coefficients& operator()(int a, int b) const {
     return pairs_[static_cast<std::size_t>(a) * n_ + static_cast<std::size_t>(b)];
   }
+  std::size_t materials() const { return n_; }
 
  private:
-  std::size_t n_;
+  std::size_t n_ = 0;
   std::vector<Coefficients> pairs_;
 };
 

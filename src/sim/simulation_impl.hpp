@@ -48,12 +48,14 @@ Simulation<D>::Simulation(const CaseSpec& c) : case_(c), t_(c.time.start) {
   if (dimension(c.geometry.type) != D)
     throw std::logic_error("Simulation<D> built for a case of another dimension");
   alpha_ = radialIndex(c.geometry.type);
+  ViscosityTable viscosity;
   for (const auto& m : c.materials) {
     eos_.push_back(m.eos);
-    opt_.viscosity.alpha.push_back(m.viscosity.alpha);
-    opt_.viscosity.beta.push_back(m.viscosity.beta);
-    opt_.viscosity.eta.push_back(m.viscosity.eta);
+    viscosity.alpha.push_back(m.viscosity.alpha);
+    viscosity.beta.push_back(m.viscosity.beta);
+    viscosity.eta.push_back(m.viscosity.eta);
   }
+  opt_.setViscosity(std::move(viscosity));
   opt_.alpha = alpha_;
   explosives_ = resolveExplosives(c);
   burnOf_.assign(c.materials.size(), -1);

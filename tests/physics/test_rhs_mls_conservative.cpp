@@ -50,9 +50,7 @@ Particles<2> disorderedGas(int side, int alpha, double jitter, double offset, st
 RhsOptions twoMaterials(int alpha) {
   RhsOptions opt;
   opt.alpha = alpha;
-  opt.viscosity.alpha = {3.0, 0.5};
-  opt.viscosity.beta = {2.0, 2.0};
-  opt.viscosity.eta = {0.01, 0.01};
+  opt.setViscosity({.alpha = {3.0, 0.5}, .beta = {2.0, 2.0}, .eta = {0.01, 0.01}});
   return opt;
 }
 
