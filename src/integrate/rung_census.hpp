@@ -49,6 +49,9 @@ void takeRungCensus(RungCensus& c, double start, double dtBig, std::int64_t tick
   c.dtBig = dtBig;
   c.own.clear();
   c.limited.clear();
+  // Room for every rung rungOf gives: no growth later, when a deeper rung appears.
+  c.own.reserve(63);
+  c.limited.reserve(63);
   c.deepest = 0;
   auto count = [&](std::vector<std::size_t>& hist, int r) {
     if (hist.size() <= static_cast<std::size_t>(r)) hist.resize(static_cast<std::size_t>(r) + 1, 0);

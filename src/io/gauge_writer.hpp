@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <stdexcept>
@@ -62,12 +63,14 @@ class GaugeWriter {
   void step(const Particles<D>& P, const CellList<D>& cells, double t) {
     if (gauges_.empty() || (std::isfinite(lastRow_) && t - lastRow_ < interval_ * (1.0 - 1e-9))) return;
     lastRow_ = t;
-    all_ << fmt::format("{}", t);
+    // Formatted straight into the files' buffers: a row a step, and no string allocated for it.
+    const auto to = [](std::ofstream& out) { return std::ostreambuf_iterator<char>(out); };
+    fmt::format_to(to(all_), "{}", t);
     for (std::size_t g = 0; g < gauges_.size(); ++g) {
       const PointState<D> s = interpolateState(P, cells, toVec(gauges_[g].position), conditionLimit_);
-      all_ << fmt::format(",{}", s.p);
-      single_[g] << fmt::format("{:.9g},{:.6g},{:.9g}", t, s.p, s.rho);
-      for (int k = 0; k < D; ++k) single_[g] << fmt::format(",{:.9g}", s.v[k]);
+      fmt::format_to(to(all_), ",{}", s.p);
+      fmt::format_to(to(single_[g]), "{:.9g},{:.6g},{:.9g}", t, s.p, s.rho);
+      for (int k = 0; k < D; ++k) fmt::format_to(to(single_[g]), ",{:.9g}", s.v[k]);
       single_[g] << "\n";
     }
     all_ << "\n";

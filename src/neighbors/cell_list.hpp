@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/parallel.hpp"
+#include "core/scratch_vectors.hpp"
 #include "core/vec.hpp"
 
 namespace undex {
@@ -62,7 +63,7 @@ class CellList {
     for (int k = 0; k < D; ++k) pad_ = std::max(pad_, 1e-13 * (extent_[k] + cell_));
 
     cellOf_.resize(n);
-    cellStart_.assign(nCells + 1, 0);
+    assignGrowing(cellStart_, nCells + 1, Index{0});
     const auto ln = static_cast<long>(n);
 #pragma omp parallel for schedule(static) if (ln > kParallelThreshold)
     for (long li = 0; li < ln; ++li) {
@@ -74,6 +75,7 @@ class CellList {
     for (std::size_t i = 0; i < n; ++i) ++cellStart_[cellOf_[i] + 1];
     for (std::size_t c = 0; c < nCells; ++c) cellStart_[c + 1] += cellStart_[c];
     order_.resize(n);
+    reserveGrowing(cursor_, nCells);
     cursor_.assign(cellStart_.begin(), cellStart_.end() - 1);
     for (std::size_t i = 0; i < n; ++i) order_[cursor_[cellOf_[i]]++] = static_cast<Index>(i);
     // The positions again in cell order, so a sweep over a run of candidates reads them
@@ -102,9 +104,9 @@ class CellList {
   void maxNearby(const std::vector<double>& values, double radius, std::vector<double>& out,
                  std::vector<double>& cellMax, std::vector<double>& nearMax) const {
     const std::size_t nCells = cellStart_.size() - 1;
-    cellMax.assign(nCells, 0.0);
+    assignGrowing(cellMax, nCells, 0.0);
     for (std::size_t i = 0; i < n_; ++i) cellMax[cellOf_[i]] = std::max(cellMax[cellOf_[i]], values[i]);
-    nearMax.assign(nCells, 0.0);
+    assignGrowing(nearMax, nCells, 0.0);
     const double reach = radius + 0.5 * std::sqrt(static_cast<double>(D)) * cell_;
     const auto lc = static_cast<long>(nCells);
 #pragma omp parallel for schedule(static) if (lc > kParallelThreshold)
@@ -129,10 +131,11 @@ class CellList {
                    std::vector<double>& out, std::vector<double>& cellMax, std::vector<double>& nearMax,
                    std::vector<Index>& cells) const {
     const std::size_t nCells = cellStart_.size() - 1;
-    cellMax.assign(nCells, 0.0);
+    assignGrowing(cellMax, nCells, 0.0);
     for (std::size_t i = 0; i < n_; ++i) cellMax[cellOf_[i]] = std::max(cellMax[cellOf_[i]], values[i]);
-    nearMax.assign(nCells, -1.0);  // −1: not taken (values are ≥ 0 where they are used: h)
+    assignGrowing(nearMax, nCells, -1.0);  // −1: not taken (values are ≥ 0 where they are used: h)
     cells.clear();
+    reserveGrowing(cells, nCells);  // its bound: no growth later, when more cells hold one
     for (const Index i : only)
       if (nearMax[cellOf_[i]] < 0.0) {
         nearMax[cellOf_[i]] = 0.0;
@@ -165,20 +168,21 @@ class CellList {
                      std::vector<double>& seedRadius, std::vector<Index>& seedCells,
                      std::vector<std::uint8_t>& nearCells) const {
     const std::size_t nCells = cellStart_.size() - 1;
-    seedRadius.assign(nCells, -1.0);
+    assignGrowing(seedRadius, nCells, -1.0);
     seedCells.clear();
     for (const Index i : seeds) {
       double& r = seedRadius[cellOf_[i]];
       if (r < 0.0) seedCells.push_back(cellOf_[i]);
       r = std::max(r, scale * radiusOf[i]);
     }
-    nearCells.assign(nCells, 0);
+    assignGrowing(nearCells, nCells, std::uint8_t{0});
     const double diagonal = std::sqrt(static_cast<double>(D)) * cell_;
     for (const Index c : seedCells)
       forEachCellRun(cellCentre(c), seedRadius[c] + diagonal, [&](long c0, long c1) {
         std::fill(nearCells.begin() + c0, nearCells.begin() + c1 + 1, std::uint8_t{1});
       });
     out.clear();
+    reserveGrowing(out, n_);  // its bound: no growth later, when more cells are near
     for (std::size_t c = 0; c < nCells; ++c)
       if (nearCells[c] != 0) out.insert(out.end(), order_.begin() + cellStart_[c], order_.begin() + cellStart_[c + 1]);
   }
@@ -218,7 +222,9 @@ class CellList {
     }
     out.resize(n_);
     for (std::size_t i = 0; i < n_; ++i) out[i] = static_cast<Index>(i);
-    std::stable_sort(out.begin(), out.end(), [&](Index a, Index b) { return keys[a] < keys[b]; });
+    // By key, then by index: the order of a stable sort by key, without the buffer that
+    // std::stable_sort allocates at every call.
+    std::sort(out.begin(), out.end(), [&](Index a, Index b) { return keys[a] < keys[b] || (keys[a] == keys[b] && a < b); });
   }
 
   /// Coordinate k of the particles in cell order: sortedPosition(k)[s] = x[k][order()[s]].

@@ -14,6 +14,7 @@
 #include <omp.h>
 
 #include "core/parallel.hpp"
+#include "core/scratch_vectors.hpp"
 #include "core/particles.hpp"
 #include "kernel/cubic_spline.hpp"
 #include "mls/moment_matrix.hpp"
@@ -128,7 +129,7 @@ class ConservativeMlsRhs {
     if (recorded_) {
       lists_.resize(static_cast<std::size_t>(omp_get_max_threads()));
       for (auto& l : lists_) l.clear();
-      kept_.resize(static_cast<std::size_t>(nActive));
+      resizeGrowing(kept_, static_cast<std::size_t>(nActive));
     }
 #pragma omp parallel for schedule(dynamic, 256) reduction(+ : pairs, fallbacks) if (nActive > kParallelThreshold)
     for (long a = 0; a < nActive; ++a) {
