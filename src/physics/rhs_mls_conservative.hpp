@@ -14,6 +14,7 @@
 #include <omp.h>
 
 #include "core/parallel.hpp"
+#include "core/parallel_errors.hpp"
 #include "core/scratch_vectors.hpp"
 #include "core/particles.hpp"
 #include "kernel/cubic_spline.hpp"
@@ -131,16 +132,20 @@ class ConservativeMlsRhs {
       for (auto& l : lists_) l.clear();
       resizeGrowing(kept_, static_cast<std::size_t>(nActive));
     }
+    ParallelErrors errors;  // the kept lists grow (allocate) in the loop
 #pragma omp parallel for schedule(dynamic, 256) reduction(+ : pairs, fallbacks) if (nActive > kParallelThreshold)
     for (long a = 0; a < nActive; ++a) {
-      const std::size_t i = active(static_cast<std::size_t>(a));
-      const auto thread = static_cast<std::size_t>(omp_get_thread_num());
-      std::vector<std::uint32_t>* keep = recorded_ ? &lists_[thread] : nullptr;
-      const std::size_t offset = keep ? keep->size() : 0;
-      pairs += pairSums(P, cells, opt, visc, i, keep);
-      if (keep) kept_[static_cast<std::size_t>(a)] = {thread, offset, keep->size() - offset};
-      fallbacks += P.fallback[i];
+      errors.run([&] {
+        const std::size_t i = active(static_cast<std::size_t>(a));
+        const auto thread = static_cast<std::size_t>(omp_get_thread_num());
+        std::vector<std::uint32_t>* keep = recorded_ ? &lists_[thread] : nullptr;
+        const std::size_t offset = keep ? keep->size() : 0;
+        pairs += pairSums(P, cells, opt, visc, i, keep);
+        if (keep) kept_[static_cast<std::size_t>(a)] = {thread, offset, keep->size() - offset};
+        fallbacks += P.fallback[i];
+      });
     }
+    errors.rethrow();
     return RhsStats{pairs, fallbacks};
   }
 

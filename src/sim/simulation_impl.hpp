@@ -22,6 +22,7 @@
 #include "boundary/radial_piston.hpp"
 #include "core/error.hpp"
 #include "core/parallel.hpp"
+#include "core/parallel_errors.hpp"
 #include "core/particles.hpp"
 #include "diagnostics/conservation.hpp"
 #include "eos/eos.hpp"
@@ -330,17 +331,21 @@ void Simulation<D>::limitSteps(ActiveSpan active) {
                       ? len
                       : BlockSteps<D>::alignedLength(std::min(len, limiterRatioOf(i, ratio) * shortest), now);
   };
+  ParallelErrors errors;  // the wake-up lists grow (allocate) in the loops
   if (listsFresh_ && conservativeMls_.recordedCount() == static_cast<std::size_t>(na)) {
     // The pairs the conservative MLS pass has just found for these particles.
 #pragma omp parallel for schedule(dynamic, 256) if (na > kParallelThreshold)
     for (long a = 0; a < na; ++a) {
-      const std::size_t i = active(static_cast<std::size_t>(a));
-      std::int64_t shortest = std::numeric_limits<std::int64_t>::max();
-      auto& wakes = wakes_[static_cast<std::size_t>(omp_get_thread_num())];
-      for (const std::uint32_t j : conservativeMls_.neighbours(static_cast<std::size_t>(a)))
-        meet(j, length_[i], shortest, wakes);
-      limitOne(a, shortest);
+      errors.run([&] {
+        const std::size_t i = active(static_cast<std::size_t>(a));
+        std::int64_t shortest = std::numeric_limits<std::int64_t>::max();
+        auto& wakes = wakes_[static_cast<std::size_t>(omp_get_thread_num())];
+        for (const std::uint32_t j : conservativeMls_.neighbours(static_cast<std::size_t>(a)))
+          meet(j, length_[i], shortest, wakes);
+        limitOne(a, shortest);
+      });
     }
+    errors.rethrow();
     applyLimits(active, na);
     return;
   }
@@ -349,31 +354,34 @@ void Simulation<D>::limitSteps(ActiveSpan active) {
   cells_.maxNearby(P_.h, cells_.defaultRadius(), hNear_, cellMax_, nearMax_);
 #pragma omp parallel for schedule(dynamic, 256) if (na > kParallelThreshold)
   for (long a = 0; a < na; ++a) {
-    const std::size_t i = active(static_cast<std::size_t>(a));
-    const Vec<D> xi = P_.position(i);
-    const double hi = P_.h[i];
-    const double sweep = CubicSpline<D>::kSupport * std::max(hi, hNear_[i]);
-    std::int64_t shortest = std::numeric_limits<std::int64_t>::max();
-    auto& wakes = wakes_[static_cast<std::size_t>(omp_get_thread_num())];
-    const std::uint32_t* order = cells_.order().data();
-    cells_.forEachCandidateRun(xi, sweep, [&](const std::uint32_t* first, const std::uint32_t* last) {
-      for (auto c = first - order; c != last - order; ++c) {
-        // Positions from the cell-ordered copy: contiguous along the run.
-        double r2 = 0.0;
-        for (int k = 0; k < D; ++k) {
-          const double d = cells_.sortedPosition(k)[c] - xi[k];
-          r2 += d * d;
+    errors.run([&] {
+      const std::size_t i = active(static_cast<std::size_t>(a));
+      const Vec<D> xi = P_.position(i);
+      const double hi = P_.h[i];
+      const double sweep = CubicSpline<D>::kSupport * std::max(hi, hNear_[i]);
+      std::int64_t shortest = std::numeric_limits<std::int64_t>::max();
+      auto& wakes = wakes_[static_cast<std::size_t>(omp_get_thread_num())];
+      const std::uint32_t* order = cells_.order().data();
+      cells_.forEachCandidateRun(xi, sweep, [&](const std::uint32_t* first, const std::uint32_t* last) {
+        for (auto c = first - order; c != last - order; ++c) {
+          // Positions from the cell-ordered copy: contiguous along the run.
+          double r2 = 0.0;
+          for (int k = 0; k < D; ++k) {
+            const double d = cells_.sortedPosition(k)[c] - xi[k];
+            r2 += d * d;
+          }
+          if (r2 >= sweep * sweep) continue;
+          const std::uint32_t j = order[c];
+          if (j >= nReal || j == i) continue;
+          const double reach = CubicSpline<D>::kSupport * std::max(hi, P_.h[j]);
+          if (r2 >= reach * reach) continue;
+          meet(j, length_[i], shortest, wakes);
         }
-        if (r2 >= sweep * sweep) continue;
-        const std::uint32_t j = order[c];
-        if (j >= nReal || j == i) continue;
-        const double reach = CubicSpline<D>::kSupport * std::max(hi, P_.h[j]);
-        if (r2 >= reach * reach) continue;
-        meet(j, length_[i], shortest, wakes);
-      }
+      });
+      limitOne(a, shortest);
     });
-    limitOne(a, shortest);
   }
+  errors.rethrow();
   applyLimits(active, na);
 }
 
