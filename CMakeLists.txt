@@ -46,6 +46,9 @@ if(UNDEX_SANITIZE)
   target_compile_options(undex_warnings INTERFACE -fsanitize=${UNDEX_SANITIZERS} -fno-sanitize-recover=all
                          -fno-omit-frame-pointer)
   target_link_options(undex_warnings INTERFACE -fsanitize=${UNDEX_SANITIZERS})
+  # src/app/allocation_faults.cpp leaves ASan its own operator new; the tests that need
+  # UNDEX_FAIL_ALLOC skip.
+  target_compile_definitions(undex_warnings INTERFACE UNDEX_SANITIZE=1)
 endif()
 
 if(UNDEX_FUZZ)  # libFuzzer's coverage in every target; the fuzz targets link its runtime

@@ -1,5 +1,6 @@
 // The `undex` command line: run a case, describe a case, run the validation, print the version.
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -12,9 +13,17 @@
 #include "io/case.hpp"
 #include "sim/memory_budget.hpp"
 #include "sim/run.hpp"
+#include "allocation_faults.hpp"
 #include "validate_command.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+/// The exit status of a run or set-up that ran out of memory (docs/outputs.md).
+constexpr int kExitOutOfMemory = 5;
+
+/// The command line: parse it and do what it says. Errors are exceptions, mapped to exit
+/// statuses by main.
+int command(int argc, char** argv) {
   CLI::App app{"undex — SPH hydrocode for explosions in water"};
   app.set_version_flag("--version", std::string("undex ") + undex::kVersion);
   app.require_subcommand(1);
@@ -77,55 +86,98 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  try {
-    if (*run) {
-      if (casePath.empty() == restartPath.empty()) {
-        std::cerr << "undex: error: "
-                  << (casePath.empty() ? "give a case file, or --restart CHECKPOINT to continue a run"
-                                       : "--restart takes the case from the checkpoint: leave out the case file")
-                  << "\n";
-        return 2;
-      }
-      const bool restart = !restartPath.empty();
-      const undex::CaseSpec c =
-          restart ? undex::checkpointCase(restartPath, overrides) : undex::readCaseFile(casePath, overrides);
-      undex::RunOptions o;
-      const std::filesystem::path checkpointDir = std::filesystem::path(restartPath).parent_path();
-      o.outDir = !outDir.empty() ? std::filesystem::path(outDir)
-                 : restart       ? (checkpointDir.empty() ? std::filesystem::path(".") : checkpointDir)
-                                 : std::filesystem::path("runs") / c.name;
-      o.restart = restartPath;
-      o.threads = threads;
-      o.quiet = quiet;
-      o.overwrite = overwrite;
-      o.memory = memory;
-      const undex::RunOutcome r = undex::runCase(c, o);
-      if (r.exitCode != 0) {
-        std::cerr << "undex: run " << r.status << ": " << r.message << "\n"
-                  << "undex: the last state and the summary are in " << o.outDir.string() << "\n";
-        return r.exitCode;
-      }
-      std::cout << "undex: " << c.name << " " << r.status << "; outputs in " << o.outDir.string()
-                << " (summary.json, snapshots/, undex.log)\n";
-      return 0;
+  if (*run) {
+    if (casePath.empty() == restartPath.empty()) {
+      std::cerr << "undex: error: "
+                << (casePath.empty() ? "give a case file, or --restart CHECKPOINT to continue a run"
+                                     : "--restart takes the case from the checkpoint: leave out the case file")
+                << "\n";
+      return 2;
     }
-    if (*info) {
-      const undex::CaseSpec c = undex::readCaseFile(infoPath, infoOverrides);
-      undex::caseInfo(c, memory, std::cout);
-      return 0;
+    const bool restart = !restartPath.empty();
+    const undex::CaseSpec c =
+        restart ? undex::checkpointCase(restartPath, overrides) : undex::readCaseFile(casePath, overrides);
+    undex::RunOptions o;
+    const std::filesystem::path checkpointDir = std::filesystem::path(restartPath).parent_path();
+    o.outDir = !outDir.empty() ? std::filesystem::path(outDir)
+               : restart       ? (checkpointDir.empty() ? std::filesystem::path(".") : checkpointDir)
+                               : std::filesystem::path("runs") / c.name;
+    o.restart = restartPath;
+    o.threads = threads;
+    o.quiet = quiet;
+    o.overwrite = overwrite;
+    o.memory = memory;
+    undex::RunOutcome r;
+    try {
+      r = undex::runCase(c, o);
+    } catch (const undex::RunOutOfMemory& e) {  // reported without allocating
+      std::fprintf(stderr,
+                   "undex: error: out of memory while running, at t = %.6e s, step %ld: %s\n"
+                   "undex: the run in %s stops here, with no summary; continue it from its last checkpoint with "
+                   "undex run --restart\n",
+                   e.time(), e.step(), e.cause(), o.outDir.c_str());
+      return kExitOutOfMemory;
     }
-  } catch (const undex::CaseError& e) {
-    std::cerr << "undex: error: " << e.what() << "\n";
-    return 2;
-  } catch (const undex::CheckpointError& e) {
-    std::cerr << "undex: error: " << e.what() << "\n";
-    return 2;
-  } catch (const undex::OutputDirError& e) {
-    std::cerr << "undex: error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "undex: error: " << e.what() << "\n";
-    return 1;
+    // From here on nothing allocates (native(), not string()): a std::bad_alloc reaching
+    // main is one of the set-up.
+    if (r.exitCode != 0) {
+      std::cerr << "undex: run " << r.status << ": " << r.message << "\n"
+                << "undex: the last state and the summary are in " << o.outDir.native() << "\n";
+      return r.exitCode;
+    }
+    std::cout << "undex: " << c.name << " " << r.status << "; outputs in " << o.outDir.native()
+              << " (summary.json, snapshots/, undex.log)\n";
+    return 0;
+  }
+  if (*info) {
+    const undex::CaseSpec c = undex::readCaseFile(infoPath, infoOverrides);
+    undex::caseInfo(c, memory, std::cout);
+    return 0;
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // UNDEX_FAIL_ALLOC (src/app/allocation_faults.hpp): counted from here, so that every
+  // allocation of the command (the command line, the case, the set-up, the run) can be
+  // the one to fail, and none before main, where no handler could catch it.
+  undex::app::AllocationFaultSpec faults;
+  try {
+    faults = undex::app::AllocationFaultSpec::parse(std::getenv("UNDEX_FAIL_ALLOC"));
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "undex: error: %s\n", e.what());
+    return 2;
+  }
+  if ((faults.failAt != 0 || faults.count) && !undex::app::allocationFaultsAvailable()) {
+    std::fprintf(stderr, "undex: error: UNDEX_FAIL_ALLOC is not available in this build (UNDEX_SANITIZE keeps "
+                         "AddressSanitizer's operator new)\n");
+    return 2;
+  }
+  undex::app::armAllocationFaults(faults);
+
+  int status = 0;
+  try {
+    status = command(argc, argv);
+  } catch (const std::bad_alloc& e) {
+    std::fprintf(stderr, "undex: error: out of memory during set-up: %s\n", e.what());
+    status = kExitOutOfMemory;
+  } catch (const undex::CaseError& e) {
+    std::cerr << "undex: error: " << e.what() << "\n";
+    status = 2;
+  } catch (const undex::CheckpointError& e) {
+    std::cerr << "undex: error: " << e.what() << "\n";
+    status = 2;
+  } catch (const undex::OutputDirError& e) {
+    std::cerr << "undex: error: " << e.what() << "\n";
+    status = 2;
+  } catch (const std::exception& e) {
+    std::cerr << "undex: error: " << e.what() << "\n";
+    status = 1;
+  }
+  if (faults.count)
+    std::fprintf(stderr, "undex: UNDEX_FAIL_ALLOC=count: %llu heap allocations from the start of main\n",
+                 static_cast<unsigned long long>(undex::app::allocationCount()));
+  return status;
 }

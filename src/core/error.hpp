@@ -1,7 +1,9 @@
 // Errors with context: what went wrong, where, and what to do about it.
 #pragma once
 
+#include <cstdio>
 #include <limits>
+#include <new>
 #include <stdexcept>
 #include <string>
 
@@ -64,6 +66,24 @@ class CheckpointError : public std::runtime_error {
 class OutputDirError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+};
+
+/// Memory ran out after a run had begun to write its outputs: where it stood, and the
+/// std::bad_alloc's own text. Built and reported without allocating: no std::string.
+class RunOutOfMemory : public std::bad_alloc {
+ public:
+  RunOutOfMemory(double time, long step, const char* cause) noexcept : time_(time), step_(step) {
+    std::snprintf(cause_, sizeof cause_, "%s", cause);
+  }
+  const char* what() const noexcept override { return "out of memory while running"; }
+  double time() const noexcept { return time_; }  ///< the time the run had reached [s]
+  long step() const noexcept { return step_; }    ///< the steps it had taken
+  const char* cause() const noexcept { return cause_; }
+
+ private:
+  double time_;
+  long step_;
+  char cause_[96];
 };
 
 }  // namespace undex

@@ -175,21 +175,39 @@ double nextCheckpointTime(const CaseSpec& c, double t) {
   return c.time.start + dt * (std::floor((t - c.time.start) / dt * (1.0 + 1e-12)) + 1.0);
 }
 
-template <int D>
-RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
-  namespace fs = std::filesystem;
-  using Clock = std::chrono::steady_clock;
-  const auto wallStart = Clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - wallStart).count(); };
+using Clock = std::chrono::steady_clock;
 
-  const OutputDirPlan outputDirPlan = planOutputDir(c, o);  // may throw OutputDirError: nothing written yet
-  Simulation<D> sim(c);                                      // may throw CaseError: nothing written yet
+/// What a run makes before it writes anything: an error here (OutputDirError, CaseError,
+/// CheckpointError, std::bad_alloc) leaves no output and changes no file.
+template <int D>
+struct SetUp {
+  OutputDirPlan outputDirPlan;
+  Simulation<D> sim;
   // Not in a checkpoint: the start sums and positions, rebuilt with the Simulation.
-  const auto start = sim.conservation();
-  const std::vector<std::array<double, D>> initialPositions = positionsById(sim.particles());
-  const bool restart = !o.restart.empty();
+  ConservationSums<D> start;
+  std::vector<std::array<double, D>> initialPositions;
   OutputProgress resumed;  // where a restarted run's outputs stood
-  if (restart) resumed = restoreCheckpoint(sim, o.restart);  // may throw CheckpointError: nothing written yet
+
+  SetUp(const CaseSpec& c, const RunOptions& o)
+      : outputDirPlan(planOutputDir(c, o)),
+        sim(c),
+        start(sim.conservation()),
+        initialPositions(positionsById(sim.particles())) {
+    if (!o.restart.empty()) resumed = restoreCheckpoint(sim, o.restart);
+  }
+};
+
+/// The run once set up: its outputs, the time loop, the checkpoints and the summary.
+template <int D>
+RunOutcome runSetUp(SetUp<D>& setUp, const CaseSpec& c, const RunOptions& o, Clock::time_point wallStart) {
+  namespace fs = std::filesystem;
+  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - wallStart).count(); };
+  const OutputDirPlan& outputDirPlan = setUp.outputDirPlan;
+  Simulation<D>& sim = setUp.sim;
+  const ConservationSums<D>& start = setUp.start;
+  const std::vector<std::array<double, D>>& initialPositions = setUp.initialPositions;
+  const OutputProgress& resumed = setUp.resumed;
+  const bool restart = !o.restart.empty();
   const long restarts = restart ? resumed.restarts + 1 : 0;
 
   fs::create_directories(o.outDir);
@@ -464,6 +482,17 @@ RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
                      out.status, cnt.steps, sim.time(), wall, j["pairs_per_second"].get<double>(),
                      j["conservation"]["energy_balance_error"].get<double>());
   return out;
+}
+
+template <int D>
+RunOutcome runTyped(const CaseSpec& c, const RunOptions& o) {
+  const auto wallStart = Clock::now();
+  SetUp<D> setUp(c, o);
+  try {
+    return runSetUp(setUp, c, o, wallStart);
+  } catch (const std::bad_alloc& e) {  // the files written whole are whole, the last checkpoint kept
+    throw RunOutOfMemory(setUp.sim.time(), setUp.sim.counters().steps, e.what());
+  }
 }
 
 }  // namespace
