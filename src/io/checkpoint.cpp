@@ -2,6 +2,7 @@
 #include "io/checkpoint.hpp"
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -165,6 +166,15 @@ std::vector<char> checkpointImage(const std::string& fileName, const Checkpoint<
     f.writeArray(fmt::format("interface/v{}", k), s.markerV[k]);
   }
 
+  const RungCensus& rc = s.census;
+  f.createGroup("rung_census");
+  f.setAttribute("rung_census", "start", rc.start);
+  f.setAttribute("rung_census", "dt_big", rc.dtBig);
+  f.setAttribute("rung_census", "deepest", std::int64_t{rc.deepest});
+  f.writeArray("rung_census/own", rc.own);
+  f.writeArray("rung_census/limited", rc.limited);
+  f.writeArray("rung_census/setters", rc.setters);
+
   const OutputProgress& o = c.output;
   f.createGroup("output");
   f.setAttribute("output", "next_snapshot", std::uint64_t{o.nextSnapshot});
@@ -172,6 +182,7 @@ std::vector<char> checkpointImage(const std::string& fileName, const Checkpoint<
   f.setAttribute("output", "restarts", std::int64_t{o.restarts});
   f.writeArray("output/snapshot_times", o.snapshotTimes);
   f.writeString("output/appended_files", appendedFilesText(o.appendedFiles));
+  f.writeString("output/rungs_at_snapshots", o.rungsAtSnapshots);
   f.createGroup("output/accumulators");
   for (const auto& [name, values] : o.accumulators) f.writeArray("output/accumulators/" + name, values);
   return f.image();
@@ -252,12 +263,28 @@ Checkpoint<D> readWhole(const std::string& fileName, Open&& open) {
     }
     checkScalars(s);
 
+    RungCensus& rc = s.census;
+    rc.start = f.attribute<double>("rung_census", "start");
+    rc.dtBig = f.attribute<double>("rung_census", "dt_big");
+    const auto deepest = f.attribute<std::int64_t>("rung_census", "deepest");
+    rc.own = f.readArray<std::uint64_t>("rung_census/own");
+    rc.limited = f.readArray<std::uint64_t>("rung_census/limited");
+    rc.setters = f.readArray<std::uint64_t>("rung_census/setters");
+    // rungOf gives rungs 0 … 62.
+    if (!std::isfinite(rc.start) || !std::isfinite(rc.dtBig) || deepest < 0 || deepest > 62 || rc.own.size() > 63 ||
+        rc.limited.size() > 63 || rc.setters.size() % RungCensus::kLimits != 0)
+      throw std::runtime_error("rung_census: not the census of a big step");
+    rc.deepest = static_cast<int>(deepest);
+
     OutputProgress& o = c.output;
     o.nextSnapshot = f.attribute<std::uint64_t>("output", "next_snapshot");
     o.wallSeconds = f.attribute<double>("output", "wall_seconds");
     o.restarts = static_cast<long>(f.attribute<std::int64_t>("output", "restarts"));
     o.snapshotTimes = f.readArray<double>("output/snapshot_times");
     o.appendedFiles = parseAppendedFiles(f.readString("output/appended_files"));
+    o.rungsAtSnapshots = f.readString("output/rungs_at_snapshots");
+    if (!nlohmann::json::parse(o.rungsAtSnapshots, nullptr, false).is_array())
+      throw std::runtime_error("output/rungs_at_snapshots is not a JSON array");
     for (const std::string& name : f.members("output/accumulators"))
       o.accumulators[name] = f.readArray<double>("output/accumulators/" + name);
     return c;

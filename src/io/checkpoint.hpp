@@ -22,7 +22,10 @@ namespace undex {
 /// histories (gauge_times, gauge_pressure_<k>): the summary reads diagnostics/gauges.csv
 /// back, and the accumulators hold the time of the last gauge row (gauge_last_row). 6: the
 /// file in HDF5's 1.8 format, whose superblock and object headers carry checksums (Hdf5File).
-inline constexpr std::int64_t kCheckpointFormat = 6;
+/// 7: the rung census of the last full big step (rung_census/) and the summary's censuses
+/// of the snapshots so far (output/rungs_at_snapshots), so that a restarted run with
+/// individual time steps reports what the uninterrupted one does.
+inline constexpr std::int64_t kCheckpointFormat = 7;
 
 /// Where the outputs of a run stand: what run.cpp keeps besides the Simulation, so that a
 /// restarted run writes what the uninterrupted one would have.
@@ -37,6 +40,8 @@ struct OutputProgress {
   std::vector<std::pair<std::string, std::uint64_t>> appendedFiles;
   /// Running sums and extrema of the diagnostics writer, by name (its saveState()).
   std::map<std::string, std::vector<double>> accumulators;
+  /// summary.json's time_stepping.rungs_at_snapshots so far, as JSON text (an array).
+  std::string rungsAtSnapshots = "[]";
 };
 
 /// A checkpoint. What is saved, member by member of Simulation<D> (the rest is rebuilt
@@ -69,6 +74,12 @@ struct OutputProgress {
 ///   counters_        saved: steps (the sortByCell cadence, every kSortInterval steps,
 ///                    counts them), pairs, fallbacks, wallCrossings
 ///   dtFirst_         saved (the collapse check compares with it); dtLast_ saved
+///   census_          saved: the rung census of the last big step the output time did not
+///                    cut short, which the next snapshot reports (individual steps; empty
+///                    with global steps)
+///   blocks_, ownStep_, length_, limited_, wakes_, active_ and the other step buffers
+///                    not saved: a checkpoint is taken between big steps, where every
+///                    particle is synchronised and none of them holds anything
 ///
 /// And from run.cpp: OutputProgress above; the conservation sums at the start and the
 /// initial positions (envelope.csv) are rebuilt, from the Simulation as constructed before

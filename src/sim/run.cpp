@@ -259,7 +259,8 @@ RunOutcome runSetUp(SetUp<D>& setUp, const CaseSpec& c, const RunOptions& o, Clo
     log << fmt::format("interface markers {}, water particles cut out {}\n", sim.interfaceLayer().size(),
                        sim.cutCount());
   }
-  nlohmann::json censuses = nlohmann::json::array();  // the rungs at each snapshot (individual steps)
+  // The rungs at each snapshot (individual steps), of the whole run.
+  nlohmann::json censuses = nlohmann::json::parse(resumed.rungsAtSnapshots);
   auto writeOutput = [&] {
     snaps.write(sim.particles(), sim.time());
     snapshotTimesWritten.push_back(sim.time());
@@ -309,6 +310,7 @@ RunOutcome runSetUp(SetUp<D>& setUp, const CaseSpec& c, const RunOptions& o, Clo
     ck.output.snapshotTimes = snapshotTimesWritten;
     ck.output.wallSeconds = resumed.wallSeconds + elapsed();
     ck.output.restarts = restarts;
+    ck.output.rungsAtSnapshots = censuses.dump();
     if (diag) {
       diag->flush();
       for (const auto& f : diag->rowFiles())

@@ -85,10 +85,11 @@ class Simulation {
     double boundaryPower = 0.0, boundaryWork = 0.0;
     double cellSize = 0.0, cellRadius = 0.0;  ///< of the neighbour cells of the last evaluate()
     std::size_t cutCount = 0;
+    RungCensus census;  ///< rungCensus(): the next snapshot reports it if no full big step comes first
   };
   State state() const {
-    return State{P_, layer_.positions(), layer_.velocities(), counters_, t_, dtFirst_, dtLast_,
-                 boundaryPower_, boundaryWork_, cells_.cellSize(), cells_.defaultRadius(), cutCount_};
+    return State{P_,           layer_.positions(), layer_.velocities(), counters_, t_, dtFirst_, dtLast_, boundaryPower_,
+                 boundaryWork_, cells_.cellSize(), cells_.defaultRadius(), cutCount_, census_};
   }
   /// Continue from a saved state. *this must be freshly built from the same case: what the
   /// case determines stays, the rest is replaced. Throws std::invalid_argument when the

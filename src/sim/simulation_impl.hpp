@@ -146,6 +146,9 @@ void Simulation<D>::restore(State s) {
   if (s.markerX[0].size() != layer_.size())
     mismatch(fmt::format("{} interface markers, the case lays {}", s.markerX[0].size(), layer_.size()));
   if (s.cutCount != cutCount_) mismatch(fmt::format("{} particles cut out, the case cuts {}", s.cutCount, cutCount_));
+  const std::size_t setters = case_.materials.size() * RungCensus::kLimits;
+  if (!s.census.setters.empty() && s.census.setters.size() != setters)
+    mismatch(fmt::format("a rung census of {} step-rule setters, the case has {}", s.census.setters.size(), setters));
   // The same ids, each with the same mass and material: both sets walked in id order.
   const std::vector<std::size_t> mine = orderById(P_), theirs = orderById(Q);
   for (std::size_t r = 0; r < mine.size(); ++r) {
@@ -164,6 +167,7 @@ void Simulation<D>::restore(State s) {
   dtLast_ = s.dtLast;
   boundaryPower_ = s.boundaryPower;
   boundaryWork_ = s.boundaryWork;
+  census_ = std::move(s.census);
   for (const auto& g : ghosts_) g->setTime(t_);
   cells_.build(P_.x, P_.size(), s.cellSize, s.cellRadius);
 }

@@ -53,6 +53,9 @@ Checkpoint<2> midRunCheckpoint(const CaseSpec& c) {
   ck.output.restarts = 2;
   ck.output.appendedFiles = {{"diagnostics/front.csv", 1234}, {"diagnostics/gauge_r10 z125.csv", 0}};
   ck.output.accumulators = {{"gauge_last_row", {2e-8}}, {"several", {1e5, 2e5, 3e5}}, {"empty", {}}};
+  // A rung census as individual steps leave one (this fixture steps globally): 2 materials.
+  ck.state.census = RungCensus{1.5e-7, 2.5e-8, {4, 120}, {0, 124}, 1, {0, 0, 0, 120, 0, 0}};
+  ck.output.rungsAtSnapshots = R"([{"deepest_rung":1,"snapshot_time":2e-07}])";
   return ck;
 }
 
@@ -81,6 +84,7 @@ TEST(Checkpoint, RoundTripIsBitwiseAndAtomic) {
   EXPECT_EQ(back.output.restarts, 2);
   EXPECT_EQ(back.output.appendedFiles, ck.output.appendedFiles);
   EXPECT_EQ(back.output.accumulators, ck.output.accumulators);
+  EXPECT_EQ(back.output.rungsAtSnapshots, ck.output.rungsAtSnapshots);
 
   const CheckpointInfo info = readCheckpointInfo(file);
   EXPECT_EQ(info.dimension, 2);
@@ -159,6 +163,16 @@ TEST(Checkpoint, RestoreIntoTheCaseReadBackGivesTheSameState) {
     ADD_FAILURE() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("where the case has id"), std::string::npos) << e.what();
+  }
+  // Nor a rung census of another number of materials.
+  Simulation<2>::State threeMaterials = ck.state;
+  threeMaterials.census.setters.resize(9);
+  try {
+    Simulation<2>(rc).restore(threeMaterials);
+    ADD_FAILURE() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("a rung census of 9 step-rule setters, the case has 6"), std::string::npos)
+        << e.what();
   }
 }
 

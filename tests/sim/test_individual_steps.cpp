@@ -28,6 +28,7 @@ void expectSameRun(typename Simulation<D>::State a, typename Simulation<D>::Stat
   EXPECT_NEAR(a.boundaryWork, b.boundaryWork, 1e-12 * std::max(1.0, std::fabs(a.boundaryWork)));
   a.boundaryWork = b.boundaryWork;
   a.boundaryPower = b.boundaryPower;  // the global stepper's running sum; unused by the other
+  a.census = b.census;                // the individual stepper's rungs; the global one has none
   testing::expectSameState<D>(a, b);
 }
 

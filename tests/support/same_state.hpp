@@ -48,6 +48,12 @@ void expectSameState(const typename Simulation<D>::State& a, const typename Simu
   expectSameBits(a.cellSize, b.cellSize, "cellSize");
   expectSameBits(a.cellRadius, b.cellRadius, "cellRadius");
   EXPECT_EQ(a.cutCount, b.cutCount);
+  expectSameBits(a.census.start, b.census.start, "census start");
+  expectSameBits(a.census.dtBig, b.census.dtBig, "census dtBig");
+  EXPECT_EQ(a.census.own, b.census.own);
+  EXPECT_EQ(a.census.limited, b.census.limited);
+  EXPECT_EQ(a.census.deepest, b.census.deepest);
+  EXPECT_EQ(a.census.setters, b.census.setters);
 }
 
 }  // namespace undex::testing
