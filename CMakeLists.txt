@@ -19,10 +19,14 @@ option(UNDEX_NATIVE "Compile for this machine's CPU (-march=native): AVX2/AVX-51
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 # Dependencies: all from Debian packages, nothing downloaded at build time.
-if(UNDEX_FUZZ)  # toml++ from its headers, so that libFuzzer sees (and ASan checks) its parser too
-  add_library(tomlplusplus::tomlplusplus INTERFACE IMPORTED)
-  target_compile_definitions(tomlplusplus::tomlplusplus INTERFACE TOML_HEADER_ONLY=1)
-endif()
+# toml++ from its headers (not Debian's libtomlplusplus.so), with std::from_chars and
+# std::to_chars for floating point (TOML_FLOAT_CHARCONV, off in that build for GCC): its
+# fallback reads and prints each float through a std::stringstream, which takes a failed
+# allocation for the end of the number, a syntax error or a number cut short in the resolved
+# case (docs/testing.md, UNDEX_FAIL_ALLOC). In the fuzz build libFuzzer sees (and ASan
+# checks) its parser so too.
+add_library(tomlplusplus::tomlplusplus INTERFACE IMPORTED)
+target_compile_definitions(tomlplusplus::tomlplusplus INTERFACE TOML_HEADER_ONLY=1 TOML_FLOAT_CHARCONV=1)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)

@@ -1,4 +1,6 @@
 // The `undex` command line: run a case, describe a case, run the validation, print the version.
+#include <sys/stat.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -21,6 +23,19 @@ namespace {
 /// The exit status of a run or set-up that ran out of memory (docs/outputs.md).
 constexpr int kExitOutOfMemory = 5;
 
+/// CLI::ExistingFile, with its messages: CLI11 2.1's own check builds a std::filesystem::path
+/// in a noexcept function, where a failed allocation would end the program.
+CLI::Validator existingFile() {
+  return CLI::Validator(
+      [](std::string& file) {
+        struct stat st {};
+        if (stat(file.c_str(), &st) != 0) return "File does not exist: " + file;
+        if (S_ISDIR(st.st_mode)) return "File is actually a directory: " + file;
+        return std::string();
+      },
+      "FILE");
+}
+
 /// The command line: parse it and do what it says. Errors are exceptions, mapped to exit
 /// statuses by main.
 int command(int argc, char** argv) {
@@ -37,7 +52,7 @@ int command(int argc, char** argv) {
   std::string restartPath;
 
   auto* run = app.add_subcommand("run", "Run a case file, or continue a run from its checkpoint");
-  run->add_option("case", casePath, "Case file (TOML); not with --restart")->check(CLI::ExistingFile);
+  run->add_option("case", casePath, "Case file (TOML); not with --restart")->check(existingFile());
   run->add_option("--restart", restartPath,
                   "Continue the run of this checkpoint (DIR/checkpoint.h5); its case comes from the checkpoint");
   run->add_option("-o,--output", outDir,
@@ -58,7 +73,7 @@ int command(int argc, char** argv) {
   std::string infoPath;
   std::vector<std::string> infoOverrides;
   auto* info = app.add_subcommand("info", "Describe a case: particle counts, memory, first dt, resolved case");
-  info->add_option("case", infoPath, "Case file (TOML)")->required()->check(CLI::ExistingFile);
+  info->add_option("case", infoPath, "Case file (TOML)")->required()->check(existingFile());
   info->add_option("--set", infoOverrides, "Override a case key (as for run)");
   info->add_option("--max-memory", maxMemory, maxMemoryHelp);
 

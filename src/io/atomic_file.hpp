@@ -17,7 +17,13 @@ class AtomicFile {
  public:
   explicit AtomicFile(std::filesystem::path target)
       : target_(std::move(target)), tmp_(target_.string() + ".tmp") {
-    out_.open(tmp_, std::ios::out | std::ios::trunc | std::ios::binary);
+    try {
+      out_.open(tmp_, std::ios::out | std::ios::trunc | std::ios::binary);
+    } catch (...) {  // the file is made before the stream's buffer, whose allocation can fail
+      std::error_code ec;
+      std::filesystem::remove(tmp_, ec);
+      throw;
+    }
     if (!out_) throw std::runtime_error("cannot write " + tmp_.string());
   }
   AtomicFile(const AtomicFile&) = delete;

@@ -52,7 +52,7 @@ std::optional<std::size_t> parseIndex(std::string_view s) {
 /// one value, else a bare string.
 toml::table parseValue(const std::string& value) {
   try {
-    toml::table t = toml::parse(std::string_view("v = " + value), std::string_view("--set"));
+    toml::table t = toml::parse(std::string_view("v = " + value));  // no source path: see readCase
     if (t.size() == 1 && t.contains("v")) return t;
   } catch (const toml::parse_error&) {
     // Not a TOML value: taken as a bare string below.

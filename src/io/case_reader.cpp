@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <sstream>
+#include <iterator>
 
 #include "core/error.hpp"
 #include "io/case.hpp"
@@ -407,7 +407,9 @@ CaseSpec readCase(const std::string& text, const std::string& source,
   checkTomlNesting(text, source);  // before toml++, which recurses once per level
   toml::table table;
   try {
-    table = toml::parse(std::string_view(text), std::string_view(source));
+    // Without the source path, which toml++ 3.3 copies in a noexcept constructor (a failed
+    // allocation there would end the program); the errors name `source` themselves.
+    table = toml::parse(std::string_view(text));
   } catch (const toml::parse_error& e) {
     throw CaseError(source, static_cast<int>(e.source().begin.line), "",
                     "TOML syntax error: " + std::string(e.description()));
@@ -440,10 +442,11 @@ CaseSpec readCase(const std::string& text, const std::string& source,
 CaseSpec readCaseFile(const std::string& path, const std::vector<std::string>& overrides) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw CaseError(path, 0, "", "cannot open the case file");
-  std::ostringstream text;
-  text << in.rdbuf();
+  // Through an iterator, not `text << in.rdbuf()`: the stream would take a failed
+  // allocation for the end of the file.
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   if (in.bad()) throw CaseError(path, 0, "", "cannot read the case file");
-  return readCase(text.str(), path, std::filesystem::path(path).stem().string(), overrides);
+  return readCase(text, path, std::filesystem::path(path).stem().string(), overrides);
 }
 
 CaseSpec readCaseText(const std::string& text, const std::string& sourceName,

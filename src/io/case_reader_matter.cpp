@@ -130,6 +130,8 @@ std::vector<MaterialSpec> readMaterials(const TableReader& root, const ReadConte
       // error of this material's table, found here rather than when the run sets up.
       try {
         (void)chapmanJouguet(std::get<Jwl>(mat.eos));
+      } catch (const std::bad_alloc&) {  // memory, not the constants
+        throw;
       } catch (const std::exception& e) {
         m.fail("detonation", std::string(e.what()) + "; check eos = \"jwl\" and its A, B, R1, R2, omega, rho0, e0");
       }

@@ -25,6 +25,7 @@ toml::array toArray(const std::vector<double>& values) {
 /// round-trip form (0.1). Strings are skipped, so names are never touched.
 std::string shortenFloats(const std::string& text) {
   std::istringstream in(text);
+  in.exceptions(std::ios::badbit);  // a failed allocation throws, not ends the text early
   std::string out;
   std::string line;
   while (std::getline(in, line)) {
@@ -301,6 +302,7 @@ std::string resolvedCaseToml(const CaseSpec& c) {
   }
   header = std::move(comment);
   std::ostringstream text;
+  text.exceptions(std::ios::badbit);  // a failed allocation throws, not cuts the text short
   text << toml::toml_formatter{root, toml::toml_formatter::default_flags &
                                          ~toml::format_flags::indent_sub_tables}
        << "\n";

@@ -2,7 +2,6 @@
 #include "io/checkpoint.hpp"
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -13,6 +12,7 @@
 #include "core/version.hpp"
 #include "io/atomic_file.hpp"
 #include "io/hdf5_file.hpp"
+#include "io/json_tree.hpp"
 
 namespace undex {
 
@@ -27,6 +27,7 @@ std::string appendedFilesText(const std::vector<std::pair<std::string, std::uint
 std::vector<std::pair<std::string, std::uint64_t>> parseAppendedFiles(const std::string& text) {
   std::vector<std::pair<std::string, std::uint64_t>> files;
   std::istringstream in(text);
+  in.exceptions(std::ios::badbit);  // a failed allocation throws, not ends the list early
   std::string line;
   while (std::getline(in, line)) {
     const std::size_t space = line.find(' ');
@@ -195,6 +196,8 @@ void writeCheckpoint(const std::filesystem::path& file, const Checkpoint<D>& c) 
     AtomicFile out(file);
     out.stream().write(image.data(), static_cast<std::streamsize>(image.size()));
     out.commit();
+  } catch (const std::bad_alloc&) {  // not the disk: the run reports memory running out
+    throw;
   } catch (const std::exception& e) {  // the .tmp is gone, the previous checkpoint untouched
     throw CheckpointError(file.string(), std::string("cannot write it: ") + e.what());
   }
@@ -283,14 +286,16 @@ Checkpoint<D> readWhole(const std::string& fileName, Open&& open) {
     o.snapshotTimes = f.readArray<double>("output/snapshot_times");
     o.appendedFiles = parseAppendedFiles(f.readString("output/appended_files"));
     o.rungsAtSnapshots = f.readString("output/rungs_at_snapshots");
-    if (!nlohmann::json::parse(o.rungsAtSnapshots, nullptr, false).is_array())
+    if (!JsonTree(nlohmann::json::parse(o.rungsAtSnapshots, nullptr, false)).value.is_array())
       throw std::runtime_error("output/rungs_at_snapshots is not a JSON array");
     for (const std::string& name : f.members("output/accumulators"))
       o.accumulators[name] = f.readArray<double>("output/accumulators/" + name);
     return c;
   } catch (const std::runtime_error& e) {
     throw CheckpointError(fileName, e.what());
-  } catch (const std::exception& e) {  // std::stoull, std::bad_alloc of a damaged length
+  } catch (const std::bad_alloc&) {  // memory ran out: lengths beyond the file's size are refused first
+    throw;
+  } catch (const std::exception& e) {  // std::stoull
     throw CheckpointError(fileName, std::string("damaged: ") + e.what());
   }
 }

@@ -169,6 +169,7 @@ class GaugeWriter {
     const std::filesystem::path file = dir_ / "gauges.csv";
     std::ifstream in(file);
     if (!in) throw std::runtime_error("cannot read " + file.string() + " back for the gauge summary");
+    in.exceptions(std::ios::badbit);  // a failed allocation (or read) throws, not ends the history early
     std::string line;
     std::getline(in, line);  // the header
     std::vector<double> p(gauges_.size());

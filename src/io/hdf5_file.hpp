@@ -14,6 +14,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <new>
 #include <set>
 #include <span>
 #include <stdexcept>
@@ -162,6 +163,7 @@ class Hdf5File {
     if (H5Fflush(file_.get(), H5F_SCOPE_GLOBAL) < 0) throw std::runtime_error("cannot flush the file in memory");
     const ssize_t size = H5Fget_file_image(file_.get(), nullptr, 0);  // the end of what is allocated in the file
     file_ = Hdf5Id();  // the driver hands its buffer to CoreBuffer::release
+    if (buffer_ && buffer_->outOfMemory) throw std::bad_alloc();
     if (size <= 0 || !buffer_ || !buffer_->closed || buffer_->bytes.size() < static_cast<std::size_t>(size))
       throw std::runtime_error("cannot take the image of the file in memory");
     buffer_->bytes.resize(static_cast<std::size_t>(size));
@@ -190,12 +192,13 @@ class Hdf5File {
   /// The names of the links in a group, in name order.
   std::vector<std::string> members(const std::string& group) const {
     if (!exists(group)) throw std::runtime_error("group '" + group + "' is missing");
-    std::vector<std::string> names;
+    Names names;
     hsize_t index = 0;
-    if (H5Literate_by_name(file_.get(), group.c_str(), H5_INDEX_NAME, H5_ITER_INC, &index, collectLinkName, &names,
-                           H5P_DEFAULT) < 0)
-      throw std::runtime_error("cannot list group '" + group + "'");
-    return names;
+    const herr_t listed = H5Literate_by_name(file_.get(), group.c_str(), H5_INDEX_NAME, H5_ITER_INC, &index,
+                                             collectLinkName, &names, H5P_DEFAULT);
+    if (names.outOfMemory) throw std::bad_alloc();
+    if (listed < 0) throw std::runtime_error("cannot list group '" + group + "'");
+    return std::move(names.list);
   }
 
   /// A 1-D dataset and its digest.
@@ -225,6 +228,8 @@ class Hdf5File {
     hsize_t n = 0;
     if (H5Sget_simple_extent_ndims(space.get()) != 1 || H5Sget_simple_extent_dims(space.get(), &n, nullptr) != 1)
       throw std::runtime_error("dataset '" + path + "' is not one-dimensional");
+    if (n > fileSize() / sizeof(T))
+      throw std::runtime_error(fmt::format("dataset '{}' claims {} entries, more than the file holds", path, n));
     std::vector<T> values(n);
     if (n > 0 && H5Dread(ds.get(), hdf5Type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
       throw std::runtime_error("cannot read dataset '" + path + "'");
@@ -333,6 +338,7 @@ class Hdf5File {
     std::size_t allocated = 0;  ///< the size of the driver's buffer
     std::vector<char> bytes;    ///< the buffer at close
     bool closed = false;
+    bool outOfMemory = false;  ///< the copy at close failed (no exception may cross HDF5's C frames)
 
     static CoreBuffer& of(void* udata) { return *static_cast<CoreBuffer*>(udata); }
     // Zeroed, as the driver's own buffer is: HDF5 leaves gaps it never writes, and the
@@ -352,12 +358,16 @@ class Hdf5File {
       b.allocated = size;
       return p;
     }
-    static herr_t release(void* ptr, H5FD_file_image_op_t op, void* udata) {
+    static herr_t release(void* ptr, H5FD_file_image_op_t op, void* udata) noexcept {
       CoreBuffer& b = of(udata);
       if (op == H5FD_FILE_IMAGE_OP_FILE_CLOSE && ptr) {
         const char* bytes = static_cast<const char*>(ptr);
-        b.bytes.assign(bytes, bytes + b.allocated);
-        b.closed = true;
+        try {
+          b.bytes.assign(bytes, bytes + b.allocated);
+          b.closed = true;
+        } catch (const std::bad_alloc&) {
+          b.outOfMemory = true;
+        }
       }
       std::free(ptr);
       return 0;
@@ -417,13 +427,14 @@ class Hdf5File {
   void checkAttributes(const std::string& object) const {
     if (checkedAttributes_.count(object) > 0) return;
     if (object != "." && !exists(object)) throw std::runtime_error("'" + object + "' is missing");
-    std::vector<std::string> names;
+    Names names;
     hsize_t index = 0;
-    if (H5Aiterate_by_name(file_.get(), object.c_str(), H5_INDEX_NAME, H5_ITER_INC, &index, collectAttributeName,
-                           &names, H5P_DEFAULT) < 0)
-      throw std::runtime_error("cannot list the attributes of '" + object + "'");
+    const herr_t listed = H5Aiterate_by_name(file_.get(), object.c_str(), H5_INDEX_NAME, H5_ITER_INC, &index,
+                                             collectAttributeName, &names, H5P_DEFAULT);
+    if (names.outOfMemory) throw std::bad_alloc();
+    if (listed < 0) throw std::runtime_error("cannot list the attributes of '" + object + "'");
     std::map<std::string, std::string> texts;
-    for (const std::string& name : names)
+    for (const std::string& name : names.list)
       if (name != kDigest && name != kAttributesDigest) texts[name] = attributeText(object, name);
     if (uncheckedStringAttribute(object, kAttributesDigest) != sha256Of(attributeLines(texts)))
       throw std::runtime_error("the attributes of '" + object + "' are damaged: they do not match their SHA-256");
@@ -460,13 +471,27 @@ class Hdf5File {
     return unpad(buf);
   }
 
-  static herr_t collectLinkName(hid_t, const char* name, const H5L_info_t*, void* out) {
-    static_cast<std::vector<std::string>*>(out)->emplace_back(name);
-    return 0;
+  /// The names H5Literate and H5Aiterate hand to the callbacks below. No exception may
+  /// cross HDF5's C frames: a failed allocation stops the iteration and is thrown after it.
+  struct Names {
+    std::vector<std::string> list;
+    bool outOfMemory = false;
+  };
+  static herr_t collectName(const char* name, void* out) noexcept {
+    Names& names = *static_cast<Names*>(out);
+    try {
+      names.list.emplace_back(name);
+      return 0;
+    } catch (const std::bad_alloc&) {
+      names.outOfMemory = true;
+      return -1;
+    }
   }
-  static herr_t collectAttributeName(hid_t, const char* name, const H5A_info_t*, void* out) {
-    static_cast<std::vector<std::string>*>(out)->emplace_back(name);
-    return 0;
+  static herr_t collectLinkName(hid_t, const char* name, const H5L_info_t*, void* out) noexcept {
+    return collectName(name, out);
+  }
+  static herr_t collectAttributeName(hid_t, const char* name, const H5A_info_t*, void* out) noexcept {
+    return collectName(name, out);
   }
   Hdf5Id openDataset(const std::string& path) const {
     if (!exists(path)) throw std::runtime_error("dataset '" + path + "' is missing");
@@ -492,10 +517,20 @@ class Hdf5File {
     return t;
   }
   static std::string paddedText(const std::string& text) { return text.empty() ? std::string(1, '\0') : text; }
-  static std::vector<char> stringBuffer(const Hdf5Id& type, const std::string& what) {
+  std::vector<char> stringBuffer(const Hdf5Id& type, const std::string& what) const {
     if (H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) > 0)
       throw std::runtime_error(what + " is not a fixed-length string");
-    return std::vector<char>(H5Tget_size(type.get()));
+    const std::size_t size = H5Tget_size(type.get());
+    if (size > fileSize()) throw std::runtime_error(fmt::format("{} claims {} bytes, more than the file holds", what, size));
+    return std::vector<char>(size);
+  }
+  /// The size of the file [bytes]: no dataset or text of it can be longer, so a length
+  /// beyond it is damage, refused before it is allocated (a std::bad_alloc is then always
+  /// memory running out, never a damaged file).
+  std::uint64_t fileSize() const {
+    hsize_t size = 0;
+    if (H5Fget_filesize(file_.get(), &size) < 0) throw std::runtime_error("cannot read the file's size");
+    return size;
   }
   static std::string unpad(const std::vector<char>& buf) {
     std::string s(buf.begin(), buf.end());

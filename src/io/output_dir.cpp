@@ -10,10 +10,10 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
-#include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
 #include "core/error.hpp"
+#include "io/json_tree.hpp"
 #include "io/row_file.hpp"
 #include "io/toml_nesting.hpp"
 
@@ -58,8 +58,10 @@ std::string caseNameIn(const fs::path& dir) {
     if (!in) return {};
     const std::string text(std::istreambuf_iterator<char>(in), {});
     if (tomlNesting(text).depth > kMaxTomlDepth) return {};  // toml++ would run out of stack
-    const toml::table t = toml::parse(text, (dir / "case.toml").string());
+    const toml::table t = toml::parse(text);  // no source path: see readCase
     return t["name"].value_or(std::string());
+  } catch (const std::bad_alloc&) {  // memory, not a case.toml that cannot be read
+    throw;
   } catch (const std::exception&) {
     return {};
   }
@@ -69,7 +71,8 @@ std::string caseNameIn(const fs::path& dir) {
 std::string statusIn(const fs::path& dir) {
   std::ifstream in(dir / "summary.json");
   if (!in) return {};
-  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  const JsonTree summary(nlohmann::json::parse(in, nullptr, false));
+  const nlohmann::json& j = summary.value;
   return j.is_object() && j.contains("status") && j["status"].is_string() ? j["status"].get<std::string>()
                                                                           : std::string();
 }

@@ -131,6 +131,8 @@ Shape readShape(const TableReader& r, const GeometrySpec& geometry) {
     s.resolvedFile = (given.is_absolute() ? given : dir / given).lexically_normal().string();
     try {
       s.surface = ClosedSurface::readStl(s.resolvedFile);
+    } catch (const std::bad_alloc&) {  // memory, not the file
+      throw;
     } catch (const std::exception& e) {
       r.fail("file", e.what());
     }

@@ -62,6 +62,7 @@ namespace {
 /// The number in the first line of `file`, or 0 when it is missing, "max" or not a number.
 double readLimitFile(const char* file) {
   std::ifstream in(file);
+  in.exceptions(std::ios::badbit);  // a failed allocation throws, not reads as no limit
   std::string text;
   if (!(in >> text)) return 0.0;
   double v = 0.0;

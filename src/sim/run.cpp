@@ -19,6 +19,7 @@
 #include "io/checkpoint.hpp"
 #include "io/progress.hpp"
 #include "io/diagnostics_writer.hpp"
+#include "io/json_tree.hpp"
 #include "io/row_file.hpp"
 #include "io/snapshot_outputs.hpp"
 #include "sim/initial_conditions.hpp"
@@ -54,7 +55,7 @@ namespace {
 
 template <int D>
 nlohmann::json sumsJson(const ConservationSums<D>& s) {
-  nlohmann::json j;
+  nlohmann::json j = nlohmann::json::object();
   j["mass"] = s.mass;
   j["momentum"] = std::vector<double>(s.momentum.begin(), s.momentum.end());
   j["kinetic_energy"] = s.kinetic;
@@ -259,8 +260,10 @@ RunOutcome runSetUp(SetUp<D>& setUp, const CaseSpec& c, const RunOptions& o, Clo
     log << fmt::format("interface markers {}, water particles cut out {}\n", sim.interfaceLayer().size(),
                        sim.cutCount());
   }
-  // The rungs at each snapshot (individual steps), of the whole run.
-  nlohmann::json censuses = nlohmann::json::parse(resumed.rungsAtSnapshots);
+  // The rungs at each snapshot (individual steps), of the whole run. The JSON of this file
+  // is built without initializer lists and taken down by JsonTree: see io/json_tree.hpp.
+  JsonTree censusTree(nlohmann::json::parse(resumed.rungsAtSnapshots));
+  nlohmann::json& censuses = censusTree.value;
   auto writeOutput = [&] {
     snaps.write(sim.particles(), sim.time());
     snapshotTimesWritten.push_back(sim.time());
@@ -281,18 +284,28 @@ RunOutcome runSetUp(SetUp<D>& setUp, const CaseSpec& c, const RunOptions& o, Clo
       for (std::size_t r = 0; r < std::max(rc.own.size(), rc.limited.size()); ++r)
         log << fmt::format(" {}: {} → {}", r, r < rc.own.size() ? rc.own[r] : 0, r < rc.limited.size() ? rc.limited[r] : 0);
       log << fmt::format("; rung {} set by", rc.deepest);
-      nlohmann::json setters = nlohmann::json::array();
+      JsonTree census(nlohmann::json::object());
+      nlohmann::json& e = census.value;
+      e["deepest_set_by"] = nlohmann::json::array();
       for (std::size_t m = 0; m < c.materials.size(); ++m)
         for (StepLimit l : {StepLimit::signal, StepLimit::acceleration, StepLimit::burn}) {
           const std::size_t k = rc.settersOf(static_cast<int>(m), l);
           if (k == 0) continue;
           log << fmt::format(" {} {} ({})", k, c.materials[m].name, stepLimitName(l));
-          setters.push_back({{"material", c.materials[m].name}, {"limit", stepLimitName(l)}, {"particles", k}});
+          nlohmann::json setter = nlohmann::json::object();
+          setter["material"] = c.materials[m].name;
+          setter["limit"] = stepLimitName(l);
+          setter["particles"] = k;
+          e["deepest_set_by"].push_back(std::move(setter));
         }
       log << "\n";
-      censuses.push_back({{"snapshot_time", sim.time()}, {"big_step_start", rc.start}, {"big_step", rc.dtBig},
-                          {"own_rungs", rc.own}, {"limited_rungs", rc.limited}, {"deepest_rung", rc.deepest},
-                          {"deepest_set_by", setters}});
+      e["snapshot_time"] = sim.time();
+      e["big_step_start"] = rc.start;
+      e["big_step"] = rc.dtBig;
+      e["own_rungs"] = rc.own;
+      e["limited_rungs"] = rc.limited;
+      e["deepest_rung"] = rc.deepest;
+      censuses.push_back(std::move(e));
     }
   };
 
@@ -399,7 +412,8 @@ RunOutcome runSetUp(SetUp<D>& setUp, const CaseSpec& c, const RunOptions& o, Clo
   const auto end = sim.conservation();
   const auto& cnt = sim.counters();
 
-  nlohmann::json j;
+  JsonTree summary(nlohmann::json::object());
+  nlohmann::json& j = summary.value;
   j["undex_version"] = kVersion;
   j["case"] = c.name;
   j["case_file"] = c.source;
@@ -417,6 +431,7 @@ RunOutcome runSetUp(SetUp<D>& setUp, const CaseSpec& c, const RunOptions& o, Clo
   j["neighbour_pairs"] = cnt.pairs;
   j["pairs_per_second"] = wall > 0 ? static_cast<double>(cnt.pairs) / wall : 0.0;
   j["particle_steps_per_second"] = wall > 0 ? static_cast<double>(cnt.particleSteps) / wall : 0.0;
+  j["time_stepping"] = nlohmann::json::object();
   j["time_stepping"]["mode"] = timeSteppingName(c.solver.timeStepping);
   j["time_stepping"]["sync_steps"] = cnt.syncSteps;
   j["time_stepping"]["particle_steps"] = cnt.particleSteps;
@@ -426,11 +441,12 @@ RunOutcome runSetUp(SetUp<D>& setUp, const CaseSpec& c, const RunOptions& o, Clo
                           (static_cast<double>(cnt.steps) * static_cast<double>(sim.particles().nReal))
                     : 1.0;
   j["time_stepping"]["wake_ups"] = cnt.wakeUps;
-  j["time_stepping"]["rungs_at_snapshots"] = censuses;
+  j["time_stepping"]["rungs_at_snapshots"] = std::move(censuses);
   j["mls_fallbacks"] = cnt.fallbacks;
   {
     // What individual (block) time steps would save (src/integrate/timestep.hpp, StepClasses).
     const StepClasses steps = sim.stepClasses();
+    j["step_classes"] = nlohmann::json::object();
     j["step_classes"]["fraction"] = steps.fraction;
     j["step_classes"]["individual_step_work"] = steps.work;
   }
@@ -440,6 +456,7 @@ RunOutcome runSetUp(SetUp<D>& setUp, const CaseSpec& c, const RunOptions& o, Clo
   j["snapshots"] = snaps.count();
   j["restarts"] = restarts;
   if (lastCheckpoint) j["checkpoint"] = lastCheckpoint->string();
+  j["conservation"] = nlohmann::json::object();
   j["conservation"]["start"] = sumsJson(start);
   j["conservation"]["end"] = sumsJson(end);
   // Energy balance: what the fluid gained minus what the boundaries did on it, relative
@@ -450,28 +467,44 @@ RunOutcome runSetUp(SetUp<D>& setUp, const CaseSpec& c, const RunOptions& o, Clo
   j["conservation"]["boundary_work"] = work;
   j["conservation"]["energy_balance_error"] = (end.energy() - start.energy() - work) / scale;
   j["conservation"]["relative_mass_change"] = (end.mass - start.mass) / start.mass;
-  nlohmann::json mats = nlohmann::json::array();
-  for (std::size_t k = 0; k < c.materials.size(); ++k)
-    mats.push_back({{"index", k}, {"name", c.materials[k].name}, {"eos", std::string(eosName(c.materials[k].eos))}});
-  j["materials"] = mats;
+  j["materials"] = nlohmann::json::array();
+  for (std::size_t k = 0; k < c.materials.size(); ++k) {
+    nlohmann::json m = nlohmann::json::object();
+    m["index"] = k;
+    m["name"] = c.materials[k].name;
+    m["eos"] = std::string(eosName(c.materials[k].eos));
+    j["materials"].push_back(std::move(m));
+  }
   if (!sim.explosives().empty()) {
-    nlohmann::json ex = nlohmann::json::array();
+    j["explosives"] = nlohmann::json::array();
     for (const auto& x : sim.explosives()) {
-      ex.push_back({{"material", x.name},
-                    {"cj_computed", {{"D", x.cj.D}, {"p", x.cj.p}, {"rho", x.cj.rho}, {"u", x.cj.u}, {"c", x.cj.c}}},
-                    {"burn_velocity", x.burn.velocity},
-                    {"warnings", x.warnings}});
+      nlohmann::json e = nlohmann::json::object();
+      e["material"] = x.name;
+      e["cj_computed"] = nlohmann::json::object();
+      e["cj_computed"]["D"] = x.cj.D;
+      e["cj_computed"]["p"] = x.cj.p;
+      e["cj_computed"]["rho"] = x.cj.rho;
+      e["cj_computed"]["u"] = x.cj.u;
+      e["cj_computed"]["c"] = x.cj.c;
+      e["burn_velocity"] = x.burn.velocity;
+      e["warnings"] = x.warnings;
+      j["explosives"].push_back(std::move(e));
     }
-    j["explosives"] = ex;
     j["conservation"]["chemical_energy_released"] = sim.chemicalEnergyReleased();
   }
   if (diag && !c.gauges.empty()) {
-    nlohmann::json gauges = nlohmann::json::array();
-    for (const auto& g : diag->gaugeSummaries())
-      gauges.push_back({{"name", g.name}, {"position", g.position}, {"p_ambient", g.summary.ambient},
-                        {"p_peak", g.summary.peak}, {"t_peak", g.summary.peakTime},
-                        {"arrival_time", g.summary.arrivalTime}, {"impulse", g.summary.impulse}});
-    j["gauges"] = gauges;
+    j["gauges"] = nlohmann::json::array();
+    for (const auto& g : diag->gaugeSummaries()) {
+      nlohmann::json e = nlohmann::json::object();
+      e["name"] = g.name;
+      e["position"] = g.position;
+      e["p_ambient"] = g.summary.ambient;
+      e["p_peak"] = g.summary.peak;
+      e["t_peak"] = g.summary.peakTime;
+      e["arrival_time"] = g.summary.arrivalTime;
+      e["impulse"] = g.summary.impulse;
+      j["gauges"].push_back(std::move(e));
+    }
   }
   j["status"] = out.status;
   if (!out.message.empty()) j["message"] = out.message;

@@ -9,7 +9,6 @@
 
 #include <filesystem>
 #include <limits>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -23,6 +22,7 @@ namespace undex {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::filesUnder;
 using testing::runUndex;
 using testing::slurp;
 using testing::summaryOf;
@@ -31,14 +31,9 @@ using testing::TempDir;
 
 /// The TNT slab to 4 µs, CSV snapshots every µs (~1 s on one thread): a checkpoint of
 /// 230 kB, snapshots of at most 64 kB.
-std::vector<std::string> tntSlab(const fs::path& out, std::vector<std::string> extra = {}) {
-  std::vector<std::string> a{"run",   std::string(UNDEX_SOURCE_DIR) + "/cases/tnt_slab.toml",
-                             "--set", "time.end=4e-6",
-                             "--set", "output.interval=1e-6",
-                             "--set", "output.formats=[\"csv\"]",
-                             "--threads", "1", "-q", "-o", out.string()};
-  a.insert(a.end(), extra.begin(), extra.end());
-  return a;
+std::vector<std::string> tntSlab(const fs::path& out, const std::vector<std::string>& extra = {}) {
+  return testing::runCaseArgs("tnt_slab", {"time.end=4e-6", "output.interval=1e-6", "output.formats=[\"csv\"]"}, out,
+                              extra);
 }
 
 std::string lastLine(std::string text) {
@@ -134,14 +129,6 @@ TEST(RunFaults, AFailedSnapshotStopsTheRunNamingTheFile) {
   EXPECT_TRUE(fs::exists(run / "snapshots" / "0001.csv"));
   EXPECT_FALSE(fs::exists(run / "snapshots" / "0002.csv"));
   EXPECT_FALSE(fs::exists(run / "snapshots" / "0002.csv.tmp"));
-}
-
-/// Every file under `dir` and its bytes.
-std::map<std::string, std::string> filesUnder(const fs::path& dir) {
-  std::map<std::string, std::string> files;
-  for (const auto& entry : fs::recursive_directory_iterator(dir))
-    if (entry.is_regular_file()) files[fs::relative(entry.path(), dir).string()] = slurp(entry.path());
-  return files;
 }
 
 TEST(RunFaults, AnUnphysicalCheckpointIsRefusedBeforeTheRestartWritesAnything) {

@@ -13,6 +13,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
@@ -33,6 +35,17 @@ struct ProcessOptions {
   /// fails with ENOSPC (SIGXFSZ is ignored, so the write returns the error).
   rlim_t fileSizeLimit = 0;
 };
+
+/// The arguments of `undex run cases/<name>.toml --set S... --threads 1 -q -o out`, then `extra`.
+inline std::vector<std::string> runCaseArgs(const std::string& name, const std::vector<std::string>& sets,
+                                            const std::filesystem::path& out,
+                                            const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> a{"run", std::string(UNDEX_SOURCE_DIR) + "/cases/" + name + ".toml"};
+  for (const std::string& s : sets) a.insert(a.end(), {"--set", s});
+  a.insert(a.end(), {"--threads", "1", "-q", "-o", out.string()});
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
 
 /// Starts `undex args...` with stdout and stderr to `log`; returns its pid (−1 on failure).
 inline pid_t spawnUndex(const std::vector<std::string>& args, const std::filesystem::path& log,
@@ -104,6 +117,19 @@ inline int signalWhen(pid_t pid, const std::filesystem::path& file, int signal) 
 inline std::string slurp(const std::filesystem::path& f) {
   std::ifstream in(f, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// Every file under `dir` and its bytes, by its path in `dir` ("snapshots/0001.csv"), but
+/// those whose path is in `except`.
+inline std::map<std::string, std::string> filesUnder(const std::filesystem::path& dir,
+                                                     const std::set<std::string>& except = {}) {
+  std::map<std::string, std::string> files;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
+    if (!entry.is_regular_file()) continue;
+    const std::string rel = std::filesystem::relative(entry.path(), dir).generic_string();
+    if (except.count(rel) == 0) files[rel] = slurp(entry.path());
+  }
+  return files;
 }
 
 inline nlohmann::json summaryOf(const std::filesystem::path& dir) {
