@@ -41,6 +41,7 @@ class AtomicFile {
   /// Flush, close and rename into place. A write that fails (a full disk) throws, naming
   /// the temporary file, which the destructor removes; the target is left as it was.
   void commit() {
+    injectedWriteDelay(target_);
     if (injectedWriteFailure(target_)) {
       out_.close();
       throw std::runtime_error("error writing " + tmp_.string() + ": " + std::strerror(ENOSPC) +

@@ -1,7 +1,9 @@
-// The UNDEX_FAIL_WRITE hook (src/io/fault_injection.hpp): which write it fails, and the
-// values it refuses. tests/sim/test_run_faults.cpp uses it on whole runs.
+// The hooks of src/io/fault_injection.hpp: UNDEX_FAIL_WRITE (which write it fails) and
+// UNDEX_SLOW_WRITE (which writes it holds open), and the values they refuse.
+// tests/sim/test_run_faults.cpp and tests/sim/test_kill_anywhere.cpp use them on whole runs.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <stdexcept>
 
 #include "io/fault_injection.hpp"
@@ -33,6 +35,21 @@ TEST(FaultInjection, UnsetOrEmptyFailsNothingAndNonsenseIsRefused) {
   }
   for (const char* bad : {"0", "-1", "x", "2x", "2:", ":checkpoint.h5", " 2"})
     EXPECT_THROW(WriteFaults{bad}, std::invalid_argument) << bad;
+}
+
+TEST(FaultInjection, SlowWritesWaitForTheirFileOnly) {
+  using std::chrono::milliseconds;
+  const WriteDelays every("50");
+  EXPECT_EQ(every.delayOf("run/summary.json"), milliseconds(50));
+  EXPECT_EQ(every.delayOf("run/checkpoint.h5"), milliseconds(50));
+  const WriteDelays checkpoints("400:checkpoint.h5");
+  EXPECT_EQ(checkpoints.delayOf("run/checkpoint.h5"), milliseconds(400));
+  EXPECT_EQ(checkpoints.delayOf("run/checkpoint.h5"), milliseconds(400)) << "every write of it, not the n-th";
+  EXPECT_EQ(checkpoints.delayOf("run/snapshots/0001.csv"), milliseconds(0));
+  for (const char* none : {static_cast<const char*>(nullptr), ""})
+    EXPECT_EQ(WriteDelays(none).delayOf("run/checkpoint.h5"), milliseconds(0));
+  for (const char* bad : {"0", "-5", "fast", "5ms", "5:", ":checkpoint.h5"})
+    EXPECT_THROW(WriteDelays{bad}, std::invalid_argument) << bad;
 }
 
 }  // namespace

@@ -8,10 +8,12 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <map>
 #include <set>
@@ -92,23 +94,44 @@ inline int runUndex(const std::vector<std::string>& args, const std::filesystem:
   return pid > 0 ? waitFor(pid) : -1;
 }
 
-/// Waits until `file` exists, then sends `signal`; returns the child's exit status. Fails
-/// (status −1) if the child ends first or nothing appears within a minute.
-inline int signalWhen(pid_t pid, const std::filesystem::path& file, int signal) {
+/// Waits until `ready()` holds, then sends `signal`; returns the child's exit status. Fails
+/// (status −1) if the child ends first or `ready` does not hold within a minute; `what`
+/// says what was waited for, in the failure.
+inline int signalWhen(pid_t pid, const std::function<bool()>& ready, const std::string& what, int signal) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (!std::filesystem::exists(file)) {
+  while (!ready()) {
     int status = 0;
     if (waitpid(pid, &status, WNOHANG) == pid) {
-      ADD_FAILURE() << "undex ended (status " << exitStatus(status) << ") before " << file << " appeared";
+      ADD_FAILURE() << "undex ended (status " << exitStatus(status) << ") before " << what;
       return -1;
     }
     if (std::chrono::steady_clock::now() > deadline) {
       kill(pid, SIGKILL);
       waitFor(pid);
-      ADD_FAILURE() << file << " did not appear within a minute";
+      ADD_FAILURE() << "no " << what << " within a minute";
       return -1;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  kill(pid, signal);
+  return waitFor(pid);
+}
+
+/// Waits until `file` exists, then sends `signal`, as above.
+inline int signalWhen(pid_t pid, const std::filesystem::path& file, int signal) {
+  return signalWhen(pid, [&] { return std::filesystem::exists(file); }, file.string() + " appeared", signal);
+}
+
+/// Sends `signal` once `delay` has passed since now, unless the child has ended by then;
+/// returns its exit status either way (1000 + the signal when the signal ended it).
+inline int signalAfter(pid_t pid, std::chrono::duration<double> delay, int signal) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::nanoseconds>(delay);
+  for (;;) {
+    int status = 0;
+    if (waitpid(pid, &status, WNOHANG) == pid) return exitStatus(status);
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= deadline) break;
+    std::this_thread::sleep_for(std::min<std::chrono::steady_clock::duration>(deadline - now, std::chrono::milliseconds(1)));
   }
   kill(pid, signal);
   return waitFor(pid);
