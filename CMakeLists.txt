@@ -47,7 +47,12 @@ target_compile_options(undex_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshado
 # finding abort the process (a failed test), not a line in its log (docs/testing.md).
 if(UNDEX_SANITIZE)
   set(UNDEX_SANITIZERS address,undefined,float-cast-overflow)
+  # toml++ is compiled from its headers (TOML_FLOAT_CHARCONV), so its formatter's float casts
+  # are instrumented too: those two checks recover, so that fuzz/ubsan.supp (make sanitize's
+  # UBSAN_OPTIONS) can leave toml_formatter.inl out; halt_on_error=1 still stops every other.
   target_compile_options(undex_warnings INTERFACE -fsanitize=${UNDEX_SANITIZERS} -fno-sanitize-recover=all
+                         -fsanitize-recover=float-cast-overflow,signed-integer-overflow
+                         -fno-sanitize=unreachable  # toml++ 3.3's, as in the fuzz build (docs/testing.md)
                          -fno-omit-frame-pointer)
   target_link_options(undex_warnings INTERFACE -fsanitize=${UNDEX_SANITIZERS})
   # src/app/allocation_faults.cpp leaves ASan its own operator new; the tests that need

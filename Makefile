@@ -66,7 +66,7 @@ test: build
 # reported at each process's exit, but for libhdf5's own on damaged files (fuzz/lsan.supp).
 SANITIZE_ENV := LSAN_OPTIONS=suppressions=$(CURDIR)/fuzz/lsan.supp:print_suppressions=0 \
                 ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:detect_stack_use_after_return=1:strict_string_checks=1:check_initialization_order=1 \
-                UBSAN_OPTIONS=halt_on_error=1:abort_on_error=1:print_stacktrace=1
+                UBSAN_OPTIONS=halt_on_error=1:abort_on_error=1:print_stacktrace=1:suppressions=$(CURDIR)/fuzz/ubsan.supp
 .PHONY: sanitize
 sanitize: deps
 	@cmake --preset sanitize >/dev/null
