@@ -62,6 +62,10 @@ def validate(ctx):
                              reference="the gas–water boundary through the interface markers", fmt="g"),
                        Check(NAME, lab, "gas particles outside the gas region at 36 µs", mix[-1]["mixed_gas"],
                              reason=why, reference="the gas–water boundary through the interface markers", fmt="g")]
+    if not ctx.quick:  # the 3D quarter against its r–z run
+        quarter, figure = _quarter(ctx, lines)
+        checks += quarter
+        figures += figure
     ctx.results_path(NAME, "results.txt").write_text("".join(lines))
     return checks, figures
 
@@ -184,3 +188,100 @@ def _mixing_checks(label, run, quick):
                          "of the gas (test_sep_cylinder.cpp)", ref, fmt=".2f", bfmt="g",
                          note=f"{row['mixed_gas']:g} of {gas}"))
     return out
+
+
+# The 3D quarter (cases/sep_quarter_3d.toml: 1.0 million particles at dx = 1 mm to 16 µs) against
+# the r–z run of the same bodies at the same dx and end time, its gauges moved to the quarter's
+# (quarter.py measures; docs/validation.md).
+QUARTER_RZ_SETS = ["particles.dx=0.001", "time.end=16e-6"] + [
+    s for k, r in enumerate((10, 15, 20))
+    for s in (f"gauges.{k}.name=r{r}_z50", f"gauges.{k}.position=[{r / 1000!r}, 0.05]")]
+QUARTER_REF = "the r–z run at the same dx and end time (cases/sep_cylinder.toml, gauges moved to the quarter's)"
+QUARTER_LABEL = "3D quarter against r–z, dx = 1 mm, to 16 µs"
+# Both runs light the same charge at the same D: the fronts' slopes differ only by their lattice
+# reads (measured +0.003 %); bound 1 %, the bound against D.
+QUARTER_DETONATION_BOUND = 1.0
+QUARTER_DETONATION_REASON = ("both runs burn the same charge at the programmed D, read on their own lattices "
+                             "(measured +0.003 %); bound 1 %, the bound against D")
+# The cone's angle follows the front's own pressure (U_s(p) = D sin θ), and the 3D kernel resolves
+# the peak sharper than the r–z one at one dx (the gauges: +8 % to +20 %; the TNT octant +16 % to
+# +18 %): +15 % on a 0.5 GPa front gives +0.54° on the water Hugoniot. Measured +0.58°; bound 1°,
+# the margin of the Hugoniot check.
+QUARTER_CONE_BOUND = 1.0
+QUARTER_CONE_REASON = ("the angle follows the front's pressure, asin(U_s(p)/D), and the 3D kernel resolves the peak "
+                       "~15 % higher at one dx (+0.54° on the water Hugoniot at 0.5 GPa; measured +0.58°); bound 1°, "
+                       "the margin of the Hugoniot check")
+# Each front point is read on its lattice to ±dx/2; the stronger 3D front also runs a little ahead
+# (measured rms 0.50 mm, mean +0.41 mm). Bound one dx.
+QUARTER_FRONT_BOUND = 1.0
+QUARTER_FRONT_REASON = ("each front point is read to ±dx/2 on its own lattice, and the 3D front, the stronger, runs "
+                        "a little ahead (measured mean +0.41 mm); bound one dx")
+# The six sectors read one front on one lattice at different angles to it: within ±dx/2 of each
+# other (measured median 0.13 mm, largest 0.28 mm). Bound dx/2.
+QUARTER_SPREAD_BOUND = 0.5
+QUARTER_SPREAD_REASON = ("the six sectors read the same front on one lattice, at different angles to it: a lattice "
+                         "read of ±dx/2 (measured median 0.13 mm, largest 0.28 mm); bound dx/2")
+# As the TNT sphere's octant against r–z (tnt_sphere/checks.py), for the same reason: measured
+# +8.5 % to +19.9 % (peaks), +1.38 % to +1.53 % (arrivals).
+QUARTER_PEAK_BOUND = 25.0
+QUARTER_PEAK_REASON = ("the 3D kernel smears the shock over fewer spacings than the r–z one (the TNT octant: +16 % "
+                       "to +18 %; measured here +8.5 % to +19.9 %); bound 25 %, as the TNT octant against r–z")
+QUARTER_ARRIVAL_BOUND = 3.0
+QUARTER_ARRIVAL_REASON = ("the arrival depends on the peak only through s u_p / U_s (measured +1.38 % to +1.53 %); "
+                          "bound 3 %, as the TNT octant against r–z")
+# The charge's masses are its cylinder's (both runs scale the lattice masses to the shape's volume);
+# what burns by 16 µs is set by the detonation front, read to ±dx/2 over 111 mm (0.45 %).
+# Measured −0.11 %; bound 1 %.
+QUARTER_ENERGY_BOUND = 1.0
+QUARTER_ENERGY_REASON = ("the charge's mass is its cylinder's in both runs, and what burns by 16 µs is set by the "
+                         "detonation front, read to ±dx/2 over 111 mm (0.45 %; measured −0.11 %); bound 1 %")
+
+
+def _quarter(ctx, lines):
+    rz = ctx.run("sep_cylinder_rz_for_quarter", "sep_cylinder.toml", QUARTER_RZ_SETS)
+    q = ctx.run("sep_quarter_3d", "sep_quarter_3d.toml")
+    failed = [run_failed(NAME, r, QUARTER_LABEL) for r in (rz, q) if not r.ok]
+    if failed:
+        return failed, []
+    outdir = ctx.figure_dir(NAME) / "full"
+    if ctx.plot("sep_cylinder/quarter.py", [rz.dir, q.dir, "-o", outdir], None, lines) is None:
+        return [], []
+    m = json.loads((outdir / "sep_quarter.json").read_text())
+    a, b, f = m["rz"], m["3d"], m["front"]
+    lab = QUARTER_LABEL
+    out = [Check(NAME, lab, "detonation front speed, 3D over r–z",
+                 100 * (b["detonation_speed_m_per_s"] / a["detonation_speed_m_per_s"] - 1), "%", "|·| ≤",
+                 QUARTER_DETONATION_BOUND, QUARTER_DETONATION_REASON, QUARTER_REF, fmt="+.2f", bfmt="g",
+                 note=f"r–z {a['detonation_speed_m_per_s']:.0f} m/s, 3D {b['detonation_speed_m_per_s']:.0f} m/s"),
+           Check(NAME, lab, "detonation front at 16 µs, 3D minus r–z", b["detonation_front_mm"] - a["detonation_front_mm"],
+                 "mm", "|·| ≤", 1.0, "the front is read on the lattice, ±dx/2 in each run; bound one dx",
+                 QUARTER_REF, fmt="+.2f", bfmt="g",
+                 note=f"r–z {a['detonation_front_mm']:.1f} mm, 3D {b['detonation_front_mm']:.1f} mm"),
+           Check(NAME, lab, "cone half-angle θ, 3D minus r–z", b["cone_deg"] - a["cone_deg"], "°", "|·| ≤",
+                 QUARTER_CONE_BOUND, QUARTER_CONE_REASON, QUARTER_REF, fmt="+.2f", bfmt="g",
+                 note=f"r–z {a['cone_deg']:.2f} ± {a['cone_std_error_deg']:.2f}°, "
+                      f"3D {b['cone_deg']:.2f} ± {b['cone_std_error_deg']:.2f}°"),
+           Check(NAME, lab, "shock front along the charge: rms of r(3D) − r(r–z) per z bin", f["rms_dr_mm"], "mm",
+                 "≤", QUARTER_FRONT_BOUND, QUARTER_FRONT_REASON, QUARTER_REF, fmt=".2f", bfmt="g",
+                 note=f"{f['bins']} bins, z = {f['z_mm'][0]:.0f}–{f['z_mm'][1]:.0f} mm; mean {f['mean_dr_mm']:+.2f} mm, "
+                      f"largest {f['max_abs_dr_mm']:.2f} mm"),
+           Check(NAME, lab, "3D front: spread of r over the six 15° sectors, median per z bin",
+                 f["median_sector_spread_mm"], "mm", "≤", QUARTER_SPREAD_BOUND, QUARTER_SPREAD_REASON,
+                 "axisymmetry: the same front in every sector", fmt=".2f", bfmt="g",
+                 note=f"largest {f['max_sector_spread_mm']:.2f} mm")]
+    for name, g in m["gauges"].items():
+        out.append(Check(NAME, lab, f"gauge {name}: peak pressure, 3D over r–z", g["peak_pct"], "%", "|·| ≤",
+                         QUARTER_PEAK_BOUND, QUARTER_PEAK_REASON, QUARTER_REF, fmt="+.2f", bfmt="g",
+                         note=f"r–z {g['rz_peak_Pa'] / 1e6:.4g} MPa, 3D {g['3d_peak_Pa'] / 1e6:.4g} MPa"))
+        out.append(Check(NAME, lab, f"gauge {name}: arrival time, 3D over r–z", g["arrival_pct"], "%", "|·| ≤",
+                         QUARTER_ARRIVAL_BOUND, QUARTER_ARRIVAL_REASON, QUARTER_REF, fmt="+.2f", bfmt="g",
+                         note=f"r–z {g['rz_arrival_us']:.3f} µs, 3D {g['3d_arrival_us']:.3f} µs"))
+    out.append(Check(NAME, lab, "chemical energy released, 4 × the quarter's over r–z", m["chemical_energy_pct"], "%",
+                     "|·| ≤", QUARTER_ENERGY_BOUND, QUARTER_ENERGY_REASON, QUARTER_REF, fmt="+.2f", bfmt="g"))
+    out.append(Check(NAME, "3D quarter dx = 1 mm", "energy balance error", b["energy_balance_error"], "", "|·| ≤", 1e-3,
+                     "the conservative MLS form conserves energy pair by pair; bound 1e-3 as the r–z runs",
+                     "(E − E0 − W)/max(|E0|, |E|, |W|) from summary.json", fmt=".2e", bfmt="g"))
+    out.append(Check(NAME, "3D quarter dx = 1 mm", "wall time on 2 threads", b["wall_seconds"], "s",
+                     reason=f"reported: {b['particles']} particles, {b['threads']} threads (r–z: {a['particles']} "
+                            f"particles, {a['wall_seconds']:.1f} s on {a['threads']})", fmt=".0f"))
+    return out, [(outdir / "sep_quarter.png", "SEP in 3D: the quarter's shock front and gauges against the r–z run")]

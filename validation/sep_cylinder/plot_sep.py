@@ -75,12 +75,19 @@ class Run:
         water = [n for n, m in mats.items() if m.get("eos") == "mie-gruneisen"]
         self.water_name = water[0] if water else None
         self.water = {k: (mats[self.water_name].get(k, v) if water else v) for k, v in WATER_DEFAULTS.items()}
+        # The charge: a box in r–z (r from the axis), or in 3D a cylinder along z on the axis
+        # (cases/sep_quarter_3d.toml); z is the last coordinate in both.
         region = next(r for r in self.case["regions"] if r["material"] == self.explosive)
-        self.r_charge = region["max"][0]
-        self.z_bottom, self.z_top = region["min"][1], region["max"][1]
+        if region.get("shape", "box") == "cylinder":
+            self.r_charge = region["radius"]
+            half = 0.5 * region["length"]
+            self.z_bottom, self.z_top = region["center"][-1] - half, region["center"][-1] + half
+        else:
+            self.r_charge = region["max"][0]
+            self.z_bottom, self.z_top = region["min"][-1], region["max"][-1]
         self.length = self.z_top - self.z_bottom
         g = self.case["geometry"]
-        self.rmax_domain, self.zmin_domain, self.zmax_domain = g["max"][0], g["min"][1], g["max"][1]
+        self.rmax_domain, self.zmin_domain, self.zmax_domain = g["max"][0], g["min"][-1], g["max"][-1]
         self.dx = self.case["particles"]["dx"]
         self.h = self.case["particles"].get("h_factor", 1.6) * self.dx
         ex = self.summary["explosives"][0]
