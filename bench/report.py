@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """The tables of `make bench`: bench.csv, bench.md and scaling.png from the micro-benchmark
-CSV (micro.csv, Google Benchmark's format) and the end-to-end runs listed in e2e.tsv
-(each folder holds the run's summary.json and /usr/bin/time -v's report, time.txt).
+CSV (micro.csv, Google Benchmark's format), the end-to-end runs listed in e2e.tsv
+(each folder holds the run's summary.json and /usr/bin/time -v's report, time.txt) and
+LAMMPS's figures on the 3D box (peer.tsv, peer_pairs.tsv; bench/peer/lammps_sph.sh).
 docs/performance.md explains the columns and the targets of issue #6."""
 
 import argparse
@@ -130,13 +131,90 @@ def read_e2e(path):
             runs[(r["name"], int(r["threads"]))].append({
                 "name": r["name"], "threads": int(r["threads"]), "particles": s["particles"], "steps": s["steps"],
                 "wall_s": s["wall_seconds"], "particle_steps_per_s": s["particle_steps_per_second"],
-                "pairs_per_s": s["pairs_per_second"], "peak_rss_mb": rss_mb,
+                "pairs_per_s": s["pairs_per_second"], "peak_rss_mb": rss_mb, "pairs": s.get("neighbour_pairs"),
                 "particle_updates": s.get("time_stepping", {}).get("particle_steps"),
                 "energy_error": s.get("conservation", {}).get("energy_balance_error"),
                 "bytes_per_particle": rss_mb * 1e6 / s["particles"] if rss_mb else None,
                 "process_wall_s": process_wall, "load1": float(r["load1"]), "status": s.get("status"),
             })
     return [{**min(rs, key=lambda r: r["wall_s"]), "repeats": len(rs)} for rs in runs.values()]
+
+
+def read_peer(results):
+    """LAMMPS's rows of peer.tsv (or the one row that says why there are none), and the
+    pairs within h that LAMMPS itself counted at the first and the last step."""
+    path = os.path.join(results, "peer.tsv")
+    if not os.path.exists(path):
+        return [], {}
+    with open(path) as f:
+        rows = list(csv.DictReader(f, delimiter="\t"))
+    counted = {}
+    pairs_path = os.path.join(results, "peer_pairs.tsv")
+    if os.path.exists(pairs_path):
+        with open(pairs_path) as f:
+            counted = {int(r["step"]): float(r["pairs_within_h"]) for r in csv.DictReader(f, delimiter="\t")}
+    return rows, counted
+
+
+def peer_number(r, key, cast=float):
+    v = r.get(key)
+    return None if v in (None, "", "-") else cast(v)
+
+
+def peer_csv_rows(peer):
+    return [{"name": "lammps_sph_box3d", "threads": int(r["ranks"]), "particles": int(r["particles"]),
+             "steps": int(r["steps"]), "wall_s": float(r["loop_s"]), "particle_steps_per_s":
+             int(r["particles"]) * int(r["steps"]) / float(r["loop_s"]), "pairs_per_s": float(r["pairs_per_s"]),
+             "peak_rss_mb": peer_number(r, "peak_rss_mb"), "bytes_per_particle": peer_number(r, "bytes_per_particle"),
+             "kind": "peer", "process_wall_s": peer_number(r, "process_wall_s"), "load1": peer_number(r, "load1"),
+             "repeats": 1} for r in peer if r.get("status") == "completed"]
+
+
+def peer_section(e2e, peer, counted):
+    """The table "3D box against LAMMPS SPH": pairs/s per code and core count, undex/LAMMPS."""
+    out = ["## 3D box against LAMMPS SPH", ""]
+    done = [r for r in peer if r.get("status") == "completed"]
+    if not done:
+        why = "; ".join(f"{r.get('status')}: {r.get('note')}" for r in peer) or "peer.tsv is missing"
+        return out + [f"LAMMPS was not measured ({why}).", ""]
+    lmp = {int(r["ranks"]): r for r in done}
+    ours = {(r["name"], r["threads"]): r for r in e2e if r["name"] in ("box3d", "box3d_mls")}
+    ppp = int(done[0]["pairs_per_step"]) / int(done[0]["particles"])
+    out += ["The same 43³ = 79 507 particles and 56 neighbours: undex (`cases/bench_box_3d.toml`, six mirror walls) "
+            "and LAMMPS's SPH package (`bench/peer/box_43.lmp`: `sph/rhosum` + `sph/idealgas`, periodic, h = 2.3, "
+            "skin 0.4), 1 and 2 cores back to back (undex threads, LAMMPS MPI ranks). "
+            "Pairs: directed pairs j ≠ i within the kernel's support, per step. undex counts its own "
+            "(summary.json `neighbour_pairs` over `wall_seconds`, set-up included); LAMMPS's are the lattice's "
+            f"{ppp:.0f} per particle × 200 steps over its own loop time (set-up left out). "
+            "undex's pairs/particle/pass: `neighbour_pairs` over the particles and the 201 passes (one at set-up); "
+            "its h follows the density, LAMMPS's is fixed. docs/performance.md says more.", "",
+            "| code | form | cores | time [s] | pairs/particle/pass | pairs/s | undex / LAMMPS | peak RSS [MB] | "
+            "bytes/particle | load at start |",
+            "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for cores in sorted(lmp):
+        r = lmp[cores]
+        out.append(f"| LAMMPS | sph/rhosum + sph/idealgas | {cores} | {float(r['loop_s']):.2f} (loop) | {ppp:.0f} | "
+                   f"{float(r['pairs_per_s']):.3g} | 1 | {fmt(peer_number(r, 'peak_rss_mb'), '.1f')} | "
+                   f"{fmt(peer_number(r, 'bytes_per_particle'), '.0f')} | {fmt(peer_number(r, 'load1'), '.2f')} |")
+        for name, form in (("box3d", "conservative"), ("box3d_mls", "conservative MLS")):
+            u = ours.get((name, cores))
+            if not u:
+                continue
+            # One right-hand-side pass a step and one at set-up.
+            per = u["pairs"] / (u["particles"] * (u["steps"] + 1)) if u.get("pairs") else None
+            out.append(f"| undex | {form} | {cores} | {u['wall_s']:.2f} | {fmt(per, '.1f')} | {u['pairs_per_s']:.3g} | "
+                       f"**{u['pairs_per_s'] / float(r['pairs_per_s']):.2f}** | {fmt(u['peak_rss_mb'], '.1f')} | "
+                       f"{fmt(u['bytes_per_particle'], '.0f')} | {u['load1']:.2f} |")
+    if counted:
+        steps = " and ".join(f"{v / int(done[0]['particles']):.2f} at step {k}" for k, v in sorted(counted.items()))
+        out += ["", f"LAMMPS's own count of the pairs within h (compute coord/atom, a separate run): {steps} per particle "
+                f"(the lattice's {ppp:.0f} at the start; the particles move as the shock and the rarefaction run)."]
+    r1 = lmp.get(min(lmp))
+    builds = "; ".join(f"{c} rank{'s' if c > 1 else ''}: {r['neighbour_builds']} list builds, "
+                       f"{r['dangerous_builds']} dangerous" for c, r in sorted(lmp.items()))
+    out += ["", f"LAMMPS's neighbour lists ({builds}). Its peak RSS is the sum over ranks of each rank's own; "
+            f"bytes/particle over the {r1['particles']} particles.", ""]
+    return out
 
 
 def kind_of(r):
@@ -218,7 +296,7 @@ def verdict(ok):
     return "–" if ok is None else ("pass" if ok else "**miss**")
 
 
-def markdown(e2e, micro, load_start, load_end, quick):
+def markdown(e2e, micro, peer, counted, load_start, load_end, quick):
     cpu, cores, rev = machine()
     now = datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     out = [f"# undex benchmarks", "",
@@ -255,6 +333,9 @@ def markdown(e2e, micro, load_start, load_end, quick):
         out += [f"Memory beyond the fixed cost: {mb[0]:.0f} bytes per particle (peak RSS from "
                 f"{mb[1]['peak_rss_mb']:.1f} MB at {mb[1]['particles']} particles to {mb[2]['peak_rss_mb']:.1f} MB "
                 f"at {mb[2]['particles']}).", ""]
+
+    if peer or any(r["name"].startswith("box3d") for r in e2e):
+        out += peer_section(e2e, peer, counted)
 
     spm = speedups_micro(micro)
     rhs = [r for r in micro if kind_of(r) == "rhs"]
@@ -401,15 +482,16 @@ def main():
     a = ap.parse_args()
     micro = read_micro(os.path.join(a.results, "micro.csv"))
     e2e = read_e2e(os.path.join(a.results, "e2e.tsv"))
+    peer, counted = read_peer(a.results)
     if not micro and not e2e:
         sys.exit("report: no micro.csv or e2e.tsv in " + a.results)
     with open(os.path.join(a.results, "bench.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=COLUMNS)
         w.writeheader()
-        for r in csv_rows(e2e, micro):
+        for r in csv_rows(e2e, micro) + peer_csv_rows(peer):
             w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else ("" if v is None else v)) for k, v in r.items()})
     with open(os.path.join(a.results, "bench.md"), "w") as f:
-        f.write(markdown(e2e, micro, a.load_start, a.load_end, a.quick) + "\n")
+        f.write(markdown(e2e, micro, peer, counted, a.load_start, a.load_end, a.quick) + "\n")
     if micro:
         plot(micro, os.path.join(a.results, "scaling.png"))
     print(f"report: wrote {a.results}/bench.csv, bench.md" + (", scaling.png" if micro else ""))

@@ -1,19 +1,22 @@
 #!/usr/bin/env bash
 # `make bench`: the micro-benchmarks (bench/bench_*.cpp), then end-to-end runs of the TNT
-# slab and the SEP charge on 1 and 2 threads, then the table, the speed-ups and the scaling
-# plot (bench/report.py). docs/performance.md explains what is measured and how.
+# slab, the SEP charge and the 3D box on 1 and 2 threads (and the box's peer, LAMMPS's SPH
+# package, on 1 and 2 ranks), then the table, the speed-ups and the scaling plot
+# (bench/report.py). docs/performance.md explains what is measured and how.
 #
 #   bench/run_bench.sh [UNDEX] [UNDEX_BENCH] [RESULTS_DIR]
 #     defaults: build/bin/undex build/bin/undex_bench bench/results
 #   BENCH_QUICK=1   skip the full SEP case (dx = 0.5 mm) and the 1e6-particle micro sizes
 #   BENCH_MICRO=0   skip the micro-benchmarks (reuse RESULTS_DIR/micro.csv if there)
 #   BENCH_E2E=0     skip the end-to-end runs (reuse the runs in runs/bench/ if there)
+#   BENCH_PEER=0    skip LAMMPS's SPH package on the 3D box (bench/peer/lammps_sph.sh)
 #   BENCH_REPETITIONS=K   repeat each micro-benchmark K times, keep the fastest (default 1)
 #   OMP_* variables pass through to every run (bench.md records them)
 #
 # Run outputs go to runs/bench/<name>_t<threads>/ (summary.json, time.txt, the case's
-# usual outputs); the results to RESULTS_DIR: micro.csv (Google Benchmark's CSV),
-# e2e.tsv (the runs' list), bench.csv, bench.md, scaling.png.
+# usual outputs; LAMMPS's in runs/bench/lammps_np<N>/); the results to RESULTS_DIR: micro.csv
+# (Google Benchmark's CSV), e2e.tsv (the runs' list), peer.tsv and peer_pairs.tsv (LAMMPS's
+# figures), bench.csv, bench.md, scaling.png.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -81,6 +84,15 @@ if [[ ${BENCH_E2E:-1} != 0 ]]; then
   # in both pair forms; docs/performance.md sets its pairs/s beside LAMMPS's SPH package.
   for t in 1 2; do e2e box3d "$t" 1 cases/bench_box_3d.toml; done
   for t in 1 2; do e2e box3d_mls "$t" 1 cases/bench_box_3d.toml solver.formulation=mls_conservative; done
+  # Its peer, right after: LAMMPS's SPH package on the same lattice, 1 and 2 MPI ranks
+  # (bench/peer/lammps_sph.sh builds it from Debian's source the first time, into build-peer/).
+  # A peer that cannot be had is said in peer.tsv and bench.md; the bench carries on.
+  if [[ ${BENCH_PEER:-1} != 0 ]]; then
+    bench/peer/lammps_sph.sh "$results" ||
+      echo "run_bench: no LAMMPS figures (bench/peer/lammps_sph.sh said why above); carrying on"
+  else
+    printf 'status\tnote\nskipped\tBENCH_PEER=0\n' >"$results/peer.tsv"
+  fi
   for m in global individual; do
     e2e "tnt_charge$([[ $m == individual ]] && echo _ind)" 2 1 cases/tnt_charge_in_water.toml solver.time_stepping=$m
   done
