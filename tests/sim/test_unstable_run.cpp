@@ -70,5 +70,22 @@ TEST(UnstableStart, ARegionStateBeyondDoublesIsACaseError) {
   EXPECT_FALSE(fs::exists(run));
 }
 
+// A state every value of which is finite, but whose signal speed is not (|v| of a region moving
+// at 1e200 m/s overflows): no time step. An error of the case file naming the particle that sets
+// the step and the limiter, exit 2 and no run directory -- not a bare "no time step", exit 1.
+TEST(UnstableStart, AStateThatAllowsNoTimeStepIsACaseErrorNamingTheLimiter) {
+  const TempDir dir("unstable_no_step");
+  const fs::path run = dir.path / "run";
+  const int status = runUndex({"run", std::string(UNDEX_SOURCE_DIR) + "/cases/sod.toml", "--set",
+                               "regions.0.velocity=[1e200]", "-q", "-o", run.string()},
+                              dir.path / "run.log");
+  const std::string out = slurp(dir.path / "run.log");
+  ASSERT_EQ(status, 2) << out;
+  EXPECT_NE(out.find("cases/sod.toml: the initial state allows no time step"), std::string::npos) << out;
+  EXPECT_NE(out.find("it is set by particle 0 (material 'gas')"), std::string::npos) << out;
+  EXPECT_NE(out.find("by the signal speed"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(run));
+}
+
 }  // namespace
 }  // namespace undex
