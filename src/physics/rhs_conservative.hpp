@@ -2,6 +2,7 @@
 // in planar, cylindrical/axisymmetric and spherical geometry.
 #pragma once
 
+#include <cassert>
 #include <cmath>
 
 #include "core/parallel.hpp"
@@ -46,7 +47,8 @@ inline std::size_t conservativeParticleRhs(Particles<D>& P, const CellList<D>& c
   const double wi = radialWeight(xi[0]);
   const double pTermI = P.p[i] / (rhoi * rhoi) * wi;
   const int mi = P.mat[i];
-  const auto& visc = opt.viscosity;
+  const ViscosityPairs& visc = opt.viscosityPairs;  // the pair means, resolved at set-up
+  assert(visc.materials() == opt.viscosity.alpha.size() && "RhsOptions::setViscosity not called");
   const std::size_t nReal = P.nReal;
 
   Vec<D> acc{};
@@ -74,13 +76,12 @@ inline std::size_t conservativeParticleRhs(Particles<D>& P, const CellList<D>& c
     const double wj = radialWeight(P.x[0][j]);
     // Receding pairs skip viscosityMu's division: this scalar loop does not vectorise.
     const double vDotX = dot(vij, xij);
-    const double mu = vDotX < 0.0 ? viscosityMu(vDotX, r2, hBar, 0.5 * (visc.eta[mi] + visc.eta[mj])) : 0.0;
+    const ViscosityPairs::Coefficients& vc = visc(mi, mj);
+    const double mu = vDotX < 0.0 ? viscosityMu(vDotX, r2, hBar, vc.eta) : 0.0;
     double q = 0.0;
     if (mu != 0.0) {
       const double rhoBar = 0.5 * (rhoi + rhoj);
-      q = -viscosityPi(mu, rhoBar, 0.5 * (ci + P.c[j]), 0.5 * (visc.alpha[mi] + visc.alpha[mj]),
-                       0.5 * (visc.beta[mi] + visc.beta[mj])) /
-          (rhoBar * rhoBar) * 0.5 * (wi + wj);
+      q = -viscosityPi(mu, rhoBar, 0.5 * (ci + P.c[j]), vc.alpha, vc.beta) / (rhoBar * rhoBar) * 0.5 * (wi + wj);
       maxMu = std::max(maxMu, std::fabs(mu));
     }
     const double nuj = kPerRadian * P.m[j];
