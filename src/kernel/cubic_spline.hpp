@@ -41,12 +41,19 @@ struct CubicSpline {
 
   /// W(r, h) [1/m^D].
   static constexpr double value(double r, double h) { return sigma() / hPowD(h) * shape(r / h); }
-  /// (1/r) dW/dr, so that ∇_i W_ij = x_ij · gradFactor (x_ij = x_i − x_j); finite at r = 0.
-  static constexpr double gradFactor(double r, double h) {
-    const double q = r / h;
-    if (q < 1.0) return sigma() / (hPowD(h) * h * h) * (-3.0 + 2.25 * q);
-    if (q < 2.0) return sigma() / (hPowD(h) * h) * shapeDerivative(q) / r;
-    return 0.0;
+  /// (1/q) df/dq, finite at q = 0 (−3 + 2.25q below q = 1). Branch-free like shape(), so the
+  /// flat pair loops that call gradFactor vectorise; the unselected piece may be ±inf at
+  /// q = 0 and is discarded.
+  [[gnu::always_inline]] static constexpr double gradientShape(double q) {
+    const double t = 2.0 - q;
+    return q < 1.0 ? -3.0 + 2.25 * q : (q < 2.0 ? -0.75 * t * t / q : 0.0);
+  }
+
+  /// (1/r) dW/dr = σ_D/h^(D+2) · (1/q) df/dq, so that ∇_i W_ij = x_ij · gradFactor
+  /// (x_ij = x_i − x_j); finite at r = 0, 0 from r = 2h on.
+  [[gnu::always_inline]] static constexpr double gradFactor(double r, double h) {
+    const double invH = 1.0 / h;
+    return sigma() * hPowD(invH) * (invH * invH) * gradientShape(r * invH);
   }
 };
 

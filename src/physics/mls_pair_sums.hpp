@@ -4,8 +4,13 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
+
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
 
 #include "core/particles.hpp"
 #include "kernel/cubic_spline.hpp"
@@ -21,17 +26,24 @@ namespace undex::detail {
 template <int D>
 struct NeighbourCache {
   static constexpr int kCapacity = D == 1 ? 64 : (D == 2 ? 256 : 768);
+  /// Room past the capacity for keepWithin's vector stores, which write whole registers.
+  static constexpr int kSlack = 8;
   int count = 0;
   bool overflow = false;
-  std::uint32_t j[kCapacity];
-  double dx[D][kCapacity];
-  double r2[kCapacity];
+  std::uint32_t j[kCapacity + kSlack];
+  double dx[D][kCapacity + kSlack];
+  double r2[kCapacity + kSlack];
   double w[kCapacity];
 
-  /// Keep the candidates of one run within the support: every candidate is written to the
-  /// next slot and the slot advances only if it is inside (no unpredictable branch).
+  /// Keep the candidates of one run within the support (r² < supp2), in run order.
   /// A run that might not fit sets `overflow` and stops the caching. The run is given as
   /// pointers into the cell list's order(); positions are read from its cell-ordered copy.
+  /// Most of a particle's candidates are outside its support (about 3 per neighbour in 3D),
+  /// so this filter, not the pair sums, was the larger part of a pass: with AVX-512 it takes
+  /// 8 candidates at a time and packs the kept ones with a compress; otherwise every
+  /// candidate is written to the next slot, which advances only if it is inside (no
+  /// unpredictable branch). Both keep the same neighbours with the same r² (x_j − x_i squared
+  /// and summed in the same order, fused where the compiler fuses).
   template <int Dim = D>
   void keepWithin(const CellList<Dim>& cells, const Vec<D>& xi, double supp2, const std::uint32_t* first,
                   const std::uint32_t* last) {
@@ -40,22 +52,43 @@ struct NeighbourCache {
       overflow = true;
       return;
     }
-    const std::uint32_t* order = cells.order().data();
-    const auto begin = first - order, end = last - order;
+    const auto begin = first - cells.order().data();
+    const auto len = static_cast<int>(last - first);
     const double* xs[D];
-    for (int k = 0; k < D; ++k) xs[k] = cells.sortedPosition(k);
+    for (int k = 0; k < D; ++k) xs[k] = cells.sortedPosition(k) + begin;
     int c = count;
-    for (auto s = begin; s != end; ++s) {
-      double rr = 0.0;
-      for (int k = 0; k < D; ++k) {
-        const double d = xs[k][s] - xi[k];
-        dx[k][c] = d;
-        rr += d * d;
-      }
-      j[c] = order[s];
-      r2[c] = rr;
-      c += rr < supp2 ? 1 : 0;
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+    // Compressed into a register and stored whole (kSlack): a compress straight to memory
+    // is slow on some cores (AMD Zen 4).
+    __m512d centre[D];
+    for (int k = 0; k < D; ++k) centre[k] = _mm512_set1_pd(xi[k]);
+    const __m512d limit = _mm512_set1_pd(supp2);
+    for (int s = 0; s < len; s += 8) {
+      const __mmask8 live = len - s >= 8 ? __mmask8{0xFF} : static_cast<__mmask8>((1u << (len - s)) - 1u);
+      __m512d d[D];
+      for (int k = 0; k < D; ++k) d[k] = _mm512_sub_pd(_mm512_maskz_loadu_pd(live, xs[k] + s), centre[k]);
+      __m512d sum = _mm512_mul_pd(d[0], d[0]);
+      for (int k = 1; k < D; ++k) sum = _mm512_fmadd_pd(d[k], d[k], sum);
+      const __mmask8 in = _mm512_mask_cmp_pd_mask(live, sum, limit, _CMP_LT_OQ);
+      if (in == 0) continue;
+      for (int k = 0; k < D; ++k) _mm512_storeu_pd(&dx[k][c], _mm512_maskz_compress_pd(in, d[k]));
+      _mm512_storeu_pd(&r2[c], _mm512_maskz_compress_pd(in, sum));
+      const __m256i idx = _mm256_maskz_loadu_epi32(live, first + s);
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(&j[c]), _mm256_maskz_compress_epi32(in, idx));
+      c += std::popcount(static_cast<unsigned>(in));
     }
+#else
+    for (int s = 0; s < len; ++s) {
+      double d[D];
+      for (int k = 0; k < D; ++k) d[k] = xs[k][s] - xi[k];
+      double sum = d[0] * d[0];
+      for (int k = 1; k < D; ++k) sum += d[k] * d[k];
+      for (int k = 0; k < D; ++k) dx[k][c] = d[k];
+      j[c] = first[s];
+      r2[c] = sum;
+      c += sum < supp2 ? 1 : 0;
+    }
+#endif
     count = c;
   }
 

@@ -10,6 +10,7 @@
 
 #include "physics/rhs_mls.hpp"
 #include "physics/rhs_mls_conservative.hpp"
+#include "support/rhs_fixtures.hpp"
 
 namespace undex {
 namespace {
@@ -47,12 +48,7 @@ Particles<2> disorderedGas(int side, int alpha, double jitter, double offset, st
   return P;
 }
 
-RhsOptions twoMaterials(int alpha) {
-  RhsOptions opt;
-  opt.alpha = alpha;
-  opt.setViscosity({.alpha = {3.0, 0.5}, .beta = {2.0, 2.0}, .eta = {0.01, 0.01}});
-  return opt;
-}
+using testing::twoMaterials;
 
 CellList<2> binned(const Particles<2>& P) {
   double hMax = 0.0;
