@@ -97,6 +97,24 @@ class CellList {
     forEachCellRun(p, radius, [&](long c0, long c1) { f(base + cellStart_[c0], base + cellStart_[c1 + 1]); });
   }
 
+  /// The cells of the grid, and the binned particles of cell c (indices, in order()).
+  std::size_t cellCount() const { return cellStart_.size() - 1; }
+  std::span<const Index> particlesOf(std::size_t c) const {
+    return {order_.data() + cellStart_[c], order_.data() + cellStart_[c + 1]};
+  }
+  /// forEachCandidateRun for every point of cell c at once: the runs of the cells that meet
+  /// the ball of radius `radius` + half a cell diagonal about c's centre, a superset of the
+  /// runs of any point of the cell for `radius`, in the same order (row by row, each row's
+  /// cells in turn). Called once per cell, it spares each of the cell's particles its own
+  /// walk over the rows.
+  template <class F>
+  void forEachCellCandidateRun(std::size_t c, double radius, F&& f) const {
+    const Index* base = order_.data();
+    const double reach = radius + 0.5 * std::sqrt(static_cast<double>(D)) * cell_;
+    forEachCellRun(cellCentre(static_cast<long>(c)), reach,
+                   [&](long c0, long c1) { f(base + cellStart_[c0], base + cellStart_[c1 + 1]); });
+  }
+
   /// For every binned particle i, the largest values[j] over the particles j in the cells
   /// that meet the ball of radius `radius` + half a cell diagonal about the centre of i's
   /// cell: a bound on values[j] for every j within `radius` of x_i (e.g. the largest h a

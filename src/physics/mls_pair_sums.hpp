@@ -26,18 +26,17 @@ namespace undex::detail {
 template <int D>
 struct NeighbourCache {
   static constexpr int kCapacity = D == 1 ? 64 : (D == 2 ? 256 : 768);
-  /// Room past the capacity for keepWithin's vector stores, which write whole registers.
-  static constexpr int kSlack = 8;
   int count = 0;
   bool overflow = false;
-  std::uint32_t j[kCapacity + kSlack];
-  double dx[D][kCapacity + kSlack];
-  double r2[kCapacity + kSlack];
+  std::uint32_t j[kCapacity];
+  double dx[D][kCapacity];
+  double r2[kCapacity];
   double w[kCapacity];
 
-  /// Keep the candidates of one run within the support (r² < supp2), in run order.
-  /// A run that might not fit sets `overflow` and stops the caching. The run is given as
-  /// pointers into the cell list's order(); positions are read from its cell-ordered copy.
+  /// Keep the candidates of one run within the support (r² < supp2), in run order. The run
+  /// is given as pointers into the cell list's order(); positions are read from its
+  /// cell-ordered copy. When the kept ones might not fit, `overflow` is set and the caching
+  /// stops (the caller takes the general path).
   /// Most of a particle's candidates are outside its support (about 3 per neighbour in 3D),
   /// so this filter, not the pair sums, was the larger part of a pass: with AVX-512 it takes
   /// 8 candidates at a time and packs the kept ones with a compress; otherwise every
@@ -47,23 +46,28 @@ struct NeighbourCache {
   template <int Dim = D>
   void keepWithin(const CellList<Dim>& cells, const Vec<D>& xi, double supp2, const std::uint32_t* first,
                   const std::uint32_t* last) {
-    if (overflow) return;
-    if (count + (last - first) > kCapacity) {
-      overflow = true;
-      return;
-    }
     const auto begin = first - cells.order().data();
-    const auto len = static_cast<int>(last - first);
     const double* xs[D];
     for (int k = 0; k < D; ++k) xs[k] = cells.sortedPosition(k) + begin;
+    keepWithin(xs, first, static_cast<int>(last - first), xi, supp2);
+  }
+
+  /// The same for `len` candidates given as their indices and their coordinates xs[k][s].
+  void keepWithin(const double* const (&xs)[D], const std::uint32_t* first, int len, const Vec<D>& xi,
+                  double supp2) {
+    if (overflow) return;
     int c = count;
 #if defined(__AVX512F__) && defined(__AVX512VL__)
-    // Compressed into a register and stored whole (kSlack): a compress straight to memory
-    // is slow on some cores (AMD Zen 4).
+    // Compressed into a register and stored whole, 8 slots from c on (so c + 8 must fit): a
+    // compress straight to memory is slow on some cores (AMD Zen 4).
     __m512d centre[D];
     for (int k = 0; k < D; ++k) centre[k] = _mm512_set1_pd(xi[k]);
     const __m512d limit = _mm512_set1_pd(supp2);
     for (int s = 0; s < len; s += 8) {
+      if (c + 8 > kCapacity) {
+        overflow = true;
+        return;
+      }
       const __mmask8 live = len - s >= 8 ? __mmask8{0xFF} : static_cast<__mmask8>((1u << (len - s)) - 1u);
       __m512d d[D];
       for (int k = 0; k < D; ++k) d[k] = _mm512_sub_pd(_mm512_maskz_loadu_pd(live, xs[k] + s), centre[k]);
@@ -79,6 +83,10 @@ struct NeighbourCache {
     }
 #else
     for (int s = 0; s < len; ++s) {
+      if (c == kCapacity) {
+        overflow = true;
+        return;
+      }
       double d[D];
       for (int k = 0; k < D; ++k) d[k] = xs[k][s] - xi[k];
       double sum = d[0] * d[0];
@@ -125,6 +133,57 @@ struct NeighbourCache {
   }
 };
 
+/// The candidates of every particle of one cell (CellList::forEachCellCandidateRun),
+/// copied once into contiguous arrays, so that each of the cell's particles filters them
+/// with NeighbourCache::keepWithin as one long run (full vector lanes, read from L1) instead
+/// of walking the cell rows itself. A block that does not fit sets `overflow`: the caller
+/// then takes the particles one by one.
+template <int D>
+struct CandidateBlock {
+  static constexpr int kCapacity = D == 1 ? 256 : (D == 2 ? 1024 : 2048);
+  int count = 0;
+  bool overflow = false;
+  std::uint32_t j[kCapacity];
+  double x[D][kCapacity];
+
+  void gather(const CellList<D>& cells, std::size_t cell, double radius) {
+    count = 0;
+    overflow = false;
+    const std::uint32_t* order = cells.order().data();
+    cells.forEachCellCandidateRun(cell, radius, [&](const std::uint32_t* first, const std::uint32_t* last) {
+      const auto len = static_cast<int>(last - first);
+      if (overflow || count + len > kCapacity) {
+        overflow = true;
+        return;
+      }
+      const double* xs[D];
+      for (int k = 0; k < D; ++k) xs[k] = cells.sortedPosition(k) + (first - order);
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+      // Masked vector copies: the runs are short (a row of a few cells), and a call to
+      // memmove for each (what std::copy becomes) cost more than the copy, 10 % of the 3D
+      // box's time.
+      for (int s = 0; s < len; s += 8) {
+        const __mmask8 live = len - s >= 8 ? __mmask8{0xFF} : static_cast<__mmask8>((1u << (len - s)) - 1u);
+        for (int k = 0; k < D; ++k)
+          _mm512_mask_storeu_pd(x[k] + count + s, live, _mm512_maskz_loadu_pd(live, xs[k] + s));
+        _mm256_mask_storeu_epi32(j + count + s, live, _mm256_maskz_loadu_epi32(live, first + s));
+      }
+#else
+      std::copy(first, last, j + count);
+      for (int k = 0; k < D; ++k) std::copy(xs[k], xs[k] + len, x[k] + count);
+#endif
+      count += len;
+    });
+  }
+
+  /// Keep those within √supp2 of xi in nb (empty on entry), in block order.
+  void keepWithin(NeighbourCache<D>& nb, const Vec<D>& xi, double supp2) const {
+    const double* xs[D];
+    for (int k = 0; k < D; ++k) xs[k] = x[k];
+    nb.keepWithin(xs, j, count, xi, supp2);
+  }
+};
+
 /// The neighbours of x within `radius` = 2 h (invH = 1/h) cached in nb, and M = Σ w q qᵀ
 /// summed over them; when they do not fit the cache (nb.overflow) M is summed over a fresh
 /// sweep of the cells instead. Returns the pairs summed (x's own particle included).
@@ -152,14 +211,17 @@ inline std::size_t gatherMoments(const Particles<D>& P, const CellList<D>& cells
 }
 
 /// The viscosity's pair coefficients of i's cached neighbours. Most particles have only
-/// their own material about them: the coefficients are then filled in as constants
+/// their own material about them (every particle, in a case of one material): the coefficients are then filled in as constants
 /// (vector stores) instead of looked up neighbour by neighbour.
 template <int D>
 inline void fillViscosity(const Particles<D>& P, const ViscosityPairs& visc, int mi, const NeighbourCache<D>& nb,
                           double* alpha, double* beta, double* eta) {
   const int n = nb.count;
-  bool uniform = true;
-  for (int c = 0; c < n; ++c) uniform = uniform && P.mat[nb.j[c]] == mi;
+  bool uniform = visc.materials() == 1;  // one material: no neighbour need be looked at
+  if (!uniform) {
+    uniform = true;
+    for (int c = 0; c < n; ++c) uniform = uniform && P.mat[nb.j[c]] == mi;
+  }
   if (uniform) {
     const auto& cf = visc(mi, mi);
     std::fill_n(alpha, n, cf.alpha);

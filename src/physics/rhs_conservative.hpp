@@ -2,6 +2,7 @@
 // in planar, cylindrical/axisymmetric and spherical geometry.
 #pragma once
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <cstdint>
@@ -120,11 +121,20 @@ inline void finishConservative(Particles<D>& P, std::size_t i, const Conservativ
   P.fallback[i] = 0;
 }
 
-/// The rates of real particle i. Pairs interact within 2 h̄ = h_i + h_j ≤ h_i + h_max (the
-/// list's default radius is 2 h_max), so the candidates are those within h_i + h_max.
+/// The reach of real particle i's candidates. Pairs interact within 2 h̄ = h_i + h_j ≤
+/// h_i + h_max (the list's default radius is 2 h_max).
+template <int D>
+inline double conservativeReach(const Particles<D>& P, const CellList<D>& cells, std::size_t i) {
+  return 0.5 * (CubicSpline<D>::kSupport * P.h[i] + cells.defaultRadius());
+}
+
+/// The rates of real particle i, from its candidates within conservativeReach: those of
+/// `block` when given (the candidates of i's cell, gathered once for all its particles),
+/// else its own walk over the cells.
 template <int D, int Alpha>
 inline std::size_t conservativeParticleRhs(Particles<D>& P, const CellList<D>& cells, const RhsOptions& opt,
-                                           std::size_t i, PairPath path = PairPath::Cached) {
+                                           std::size_t i, PairPath path = PairPath::Cached,
+                                           const detail::CandidateBlock<D>* block = nullptr) {
   using Kernel = CubicSpline<D>;
   static constexpr double kPerRadian = Alpha == 0 ? 1.0 : Alpha == 1 ? 1.0 / (2.0 * std::numbers::pi)
                                                                      : 1.0 / (4.0 * std::numbers::pi);
@@ -136,11 +146,13 @@ inline std::size_t conservativeParticleRhs(Particles<D>& P, const CellList<D>& c
   const ViscosityPairs& visc = opt.viscosityPairs;  // the pair means, resolved at set-up
   assert(visc.materials() == opt.viscosity.alpha.size() && "RhsOptions::setViscosity not called");
   const std::size_t nReal = P.nReal;
-  const double reach = 0.5 * (Kernel::kSupport * self.h + cells.defaultRadius());
+  const double reach = conservativeReach(P, cells, i);
   ConservativeSums<D> s;
 
   detail::NeighbourCache<D> nb;
-  if (path == PairPath::Cached)
+  if (path == PairPath::Cached && block != nullptr && !block->overflow)
+    block->keepWithin(nb, xi, reach * reach);
+  else if (path == PairPath::Cached)
     cells.forEachCandidateRun(xi, reach, [&](const std::uint32_t* first, const std::uint32_t* last) {
       nb.keepWithin(cells, xi, reach * reach, first, last);
     });
@@ -158,7 +170,7 @@ inline std::size_t conservativeParticleRhs(Particles<D>& P, const CellList<D>& c
       rhoj[c] = P.rho[j];
       cj[c] = P.c[j];
       pj[c] = P.p[j];
-      xr[c] = P.x[0][j];
+      if constexpr (Alpha > 0) xr[c] = P.x[0][j];
       nuj[c] = kPerRadian * P.m[j];
       other[c] = j != i ? 1.0 : 0.0;
       mirror[c] = j >= nReal ? 1.0 : 0.0;
@@ -175,7 +187,7 @@ inline std::size_t conservativeParticleRhs(Particles<D>& P, const CellList<D>& c
         viDotX -= vi[k] * nb.dx[k][c];
       }
       const double r2 = nb.r2[c];
-      const double wj = radialWeight<Alpha>(xr[c]);
+      const double wj = Alpha > 0 ? radialWeight<Alpha>(xr[c]) : 1.0;
       const ConservativePairTerms t = conservativePair<D>(self, r2, vDotX, viDotX, hj[c], rhoj[c], cj[c],
                                                           pj[c] / (rhoj[c] * rhoj[c]) * wj, wj, nuj[c], alpha[c],
                                                           beta[c], eta[c]);
@@ -232,9 +244,28 @@ RhsStats computeRhsConservative(Particles<D>& P, const CellList<D>& cells, const
                                 PairPath path) {
   std::size_t pairs = 0;
   const auto n = static_cast<long>(active.size(P.nReal));
+  if (!active.all || path != PairPath::Cached) {
 #pragma omp parallel for schedule(static) reduction(+ : pairs) if (n > kParallelThreshold)
-  for (long a = 0; a < n; ++a)
-    pairs += conservativeParticleRhs<D, Alpha>(P, cells, opt, active(static_cast<std::size_t>(a)), path);
+    for (long a = 0; a < n; ++a)
+      pairs += conservativeParticleRhs<D, Alpha>(P, cells, opt, active(static_cast<std::size_t>(a)), path);
+    return RhsStats{pairs, 0};
+  }
+  // Every particle: cell by cell, the cell's candidates gathered once for all its particles
+  // (the same neighbours in the same order as each particle's own walk, so the same sums).
+  const auto nCells = static_cast<long>(cells.cellCount());
+  const std::size_t nReal = P.nReal;
+#pragma omp parallel for schedule(dynamic, 64) reduction(+ : pairs) if (n > kParallelThreshold)
+  for (long lc = 0; lc < nCells; ++lc) {
+    const auto c = static_cast<std::size_t>(lc);
+    double reach = -1.0;
+    for (const std::uint32_t i : cells.particlesOf(c))
+      if (i < nReal) reach = std::max(reach, conservativeReach(P, cells, i));
+    if (!(reach >= 0.0)) continue;  // no real particle here
+    detail::CandidateBlock<D> block;
+    block.gather(cells, c, reach);
+    for (const std::uint32_t i : cells.particlesOf(c))
+      if (i < nReal) pairs += conservativeParticleRhs<D, Alpha>(P, cells, opt, i, path, &block);
+  }
   return RhsStats{pairs, 0};
 }
 
