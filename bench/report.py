@@ -29,6 +29,10 @@ BYTES_PER_PARTICLE = 1024.0
 INDIVIDUAL_FULL_SEP_WALL_S = 60.0
 INDIVIDUAL_COARSE_SEP_WALL_S = 8.0
 INDIVIDUAL_ENERGY = 1e-4
+# The targets of issue #16 on the 3D box, 2 threads: parity with LAMMPS's SPH package as the
+# issue measured it (1.35e8), and half of it for the conservative MLS form's two passes (7e7).
+BOX_CONSERVATIVE_PAIRS_PER_S = 1.35e8
+BOX_MLS_PAIRS_PER_S = 7e7
 
 SCALING_FAMILY = "RhsMls2DAxisymmetric"
 SEARCH_FAMILIES = ("NeighbourSweep2D", "VerletListTraversal2D")
@@ -132,6 +136,7 @@ def read_e2e(path):
                 "name": r["name"], "threads": int(r["threads"]), "particles": s["particles"], "steps": s["steps"],
                 "wall_s": s["wall_seconds"], "particle_steps_per_s": s["particle_steps_per_second"],
                 "pairs_per_s": s["pairs_per_second"], "peak_rss_mb": rss_mb, "pairs": s.get("neighbour_pairs"),
+                "stepping_s": s.get("stepping_seconds"), "stepping_pairs_per_s": s.get("stepping_pairs_per_second"),
                 "particle_updates": s.get("time_stepping", {}).get("particle_steps"),
                 "energy_error": s.get("conservation", {}).get("energy_balance_error"),
                 "bytes_per_particle": rss_mb * 1e6 / s["particles"] if rss_mb else None,
@@ -183,18 +188,21 @@ def peer_section(e2e, peer, counted):
     out += ["The same 43³ = 79 507 particles and 56 neighbours: undex (`cases/bench_box_3d.toml`, six mirror walls) "
             "and LAMMPS's SPH package (`bench/peer/box_43.lmp`: `sph/rhosum` + `sph/idealgas`, periodic, h = 2.3, "
             "skin 0.4), 1 and 2 cores back to back (undex threads, LAMMPS MPI ranks). "
-            "Pairs: directed pairs j ≠ i within the kernel's support, per step. undex counts its own "
-            "(summary.json `neighbour_pairs` over `wall_seconds`, set-up included); LAMMPS's are the lattice's "
+            "Pairs: directed pairs j ≠ i within the kernel's support, per step. undex counts its own: "
+            "the time steps' pairs over their own time (summary.json `stepping_pairs_per_second`; "
+            "set-up and writing left out, as LAMMPS's loop time leaves them out), and beside it "
+            "`neighbour_pairs` over the whole run's `wall_seconds`; LAMMPS's are the lattice's "
             f"{ppp:.0f} per particle × 200 steps over its own loop time (set-up left out). "
             "undex's pairs/particle/pass: `neighbour_pairs` over the particles and the 201 passes (one at set-up); "
             "its h follows the density, LAMMPS's is fixed. docs/performance.md says more.", "",
-            "| code | form | cores | time [s] | pairs/particle/pass | pairs/s | undex / LAMMPS | peak RSS [MB] | "
-            "bytes/particle | load at start |",
-            "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+            "| code | form | cores | stepping time [s] | pairs/particle/pass | pairs/s | undex / LAMMPS | "
+            "whole run [s] | pairs/s, whole run | peak RSS [MB] | bytes/particle | load at start |",
+            "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for cores in sorted(lmp):
         r = lmp[cores]
         out.append(f"| LAMMPS | sph/rhosum + sph/idealgas | {cores} | {float(r['loop_s']):.2f} (loop) | {ppp:.0f} | "
-                   f"{float(r['pairs_per_s']):.3g} | 1 | {fmt(peer_number(r, 'peak_rss_mb'), '.1f')} | "
+                   f"{float(r['pairs_per_s']):.3g} | 1 | {fmt(peer_number(r, 'process_wall_s'), '.2f')} (process) | – | "
+                   f"{fmt(peer_number(r, 'peak_rss_mb'), '.1f')} | "
                    f"{fmt(peer_number(r, 'bytes_per_particle'), '.0f')} | {fmt(peer_number(r, 'load1'), '.2f')} |")
         for name, form in (("box3d", "conservative"), ("box3d_mls", "conservative MLS")):
             u = ours.get((name, cores))
@@ -202,9 +210,11 @@ def peer_section(e2e, peer, counted):
                 continue
             # One right-hand-side pass a step and one at set-up.
             per = u["pairs"] / (u["particles"] * (u["steps"] + 1)) if u.get("pairs") else None
-            out.append(f"| undex | {form} | {cores} | {u['wall_s']:.2f} | {fmt(per, '.1f')} | {u['pairs_per_s']:.3g} | "
-                       f"**{u['pairs_per_s'] / float(r['pairs_per_s']):.2f}** | {fmt(u['peak_rss_mb'], '.1f')} | "
-                       f"{fmt(u['bytes_per_particle'], '.0f')} | {u['load1']:.2f} |")
+            rate = u.get("stepping_pairs_per_s")
+            ratio = f"**{rate / float(r['pairs_per_s']):.2f}**" if rate else "–"
+            out.append(f"| undex | {form} | {cores} | {fmt(u.get('stepping_s'), '.2f')} | {fmt(per, '.1f')} | "
+                       f"{fmt(rate, '.3g')} | {ratio} | {u['wall_s']:.2f} | {u['pairs_per_s']:.3g} | "
+                       f"{fmt(u['peak_rss_mb'], '.1f')} | {fmt(u['bytes_per_particle'], '.0f')} | {u['load1']:.2f} |")
     if counted:
         steps = " and ".join(f"{v / int(done[0]['particles']):.2f} at step {k}" for k, v in sorted(counted.items()))
         out += ["", f"LAMMPS's own count of the pairs within h (compute coord/atom, a separate run): {steps} per particle "
@@ -426,16 +436,33 @@ def markdown(e2e, micro, peer, counted, load_start, load_end, quick):
     out.append("")
     # The targets of issue #14 (individual time steps).
     ind = []
-    for size, goal in (("full", INDIVIDUAL_FULL_SEP_WALL_S), ("coarse", INDIVIDUAL_COARSE_SEP_WALL_S)):
+    # The issue asks the full case's wall time and the coarse case's time of stepping.
+    for size, goal, key, what in (("full", INDIVIDUAL_FULL_SEP_WALL_S, "wall_s", "wall"),
+                                  ("coarse", INDIVIDUAL_COARSE_SEP_WALL_S, "stepping_s", "stepping")):
         r, g = by.get((f"sep_{size}_ind", 2)), by.get((f"sep_{size}", 2))
-        ind.append((f"{size} SEP, individual steps, 2 threads", f"≤ {goal:.0f} s",
-                    f"{r['wall_s']:.1f} s" + (f" (global {g['wall_s']:.1f} s: {g['wall_s'] / r['wall_s']:.2f}x)" if g else "")
-                    if r else "not run", verdict(r["wall_s"] <= goal) if r else "–"))
+        ok = r is not None and r.get(key) is not None
+        ind.append((f"{size} SEP, individual steps, 2 threads, {what}", f"≤ {goal:.0f} s",
+                    f"{r[key]:.1f} s" + (f" (global {g[key]:.1f} s: {g[key] / r[key]:.2f}x)" if g and g.get(key) else "")
+                    if ok else "not run", verdict(r[key] <= goal) if ok else "–"))
         ind.append((f"{size} SEP, individual steps, energy balance", f"≤ {INDIVIDUAL_ENERGY:.0e}",
                     fmt(r["energy_error"], ".2g") if r else "not run",
                     verdict(abs(r["energy_error"]) <= INDIVIDUAL_ENERGY) if r and r["energy_error"] is not None else "–"))
     out += ["## Targets (issue #14)", "", "| target | goal | measured | |", "|---|---|---|---|"]
     out += [f"| {a} | {b} | {c} | {d} |" for a, b, c, d in ind]
+    out.append("")
+    # The targets of issue #16 (3D speed, on the box, 2 threads): pairs/s of the time steps.
+    box = []
+    for name, form, goal in (("box3d", "conservative", BOX_CONSERVATIVE_PAIRS_PER_S),
+                             ("box3d_mls", "conservative MLS", BOX_MLS_PAIRS_PER_S)):
+        r = by.get((name, 2))
+        rate = r.get("stepping_pairs_per_s") if r else None
+        box.append((f"3D box, {form}, 2 threads", f"≥ {goal:.3g} pairs/s", fmt(rate, ".3g") + " pairs/s" if rate else "not run",
+                    verdict(rate >= goal) if rate else "–"))
+        bpp3 = r["bytes_per_particle"] if r else None
+        box.append((f"3D box, {form}, peak RSS / particles", f"≤ {BYTES_PER_PARTICLE:.0f} B",
+                    f"{bpp3:.0f} B" if bpp3 else "not run", verdict(bpp3 <= BYTES_PER_PARTICLE) if bpp3 else "–"))
+    out += ["## Targets (issue #16)", "", "| target | goal | measured | |", "|---|---|---|---|"]
+    out += [f"| {a} | {b} | {c} | {d} |" for a, b, c, d in box]
     out.append("")
     return "\n".join(out)
 

@@ -359,6 +359,9 @@ RunOutcome runSetUp(SetUp<D>& setUp, const CaseSpec& c, const RunOptions& o, Clo
   Progress progress(o.quiet, isatty(STDERR_FILENO) != 0, c.output.progressSeconds);
   RunOutcome out{0, "completed", ""};
   const double span = c.time.end - c.time.start;
+  // The time steps alone (this session's: a restart's own, from its restored counters on).
+  double steppingSeconds = 0.0;
+  const std::size_t pairsBeforeStepping = sim.counters().pairs;
   try {
     while (sim.time() < c.time.end) {
       if (c.time.maxSteps > 0 && sim.counters().steps >= c.time.maxSteps) {
@@ -366,7 +369,9 @@ RunOutcome runSetUp(SetUp<D>& setUp, const CaseSpec& c, const RunOptions& o, Clo
         break;
       }
       const double target = next < outTimes.size() ? std::min(outTimes[next], c.time.end) : c.time.end;
+      const auto stepStart = Clock::now();
       const double dt = sim.step(target);
+      steppingSeconds += std::chrono::duration<double>(Clock::now() - stepStart).count();
       if (diag) diag->step(sim);
       if (next < outTimes.size() && sim.time() >= outTimes[next]) {
         writeOutput();
@@ -431,6 +436,9 @@ RunOutcome runSetUp(SetUp<D>& setUp, const CaseSpec& c, const RunOptions& o, Clo
   j["neighbour_pairs"] = cnt.pairs;
   j["pairs_per_second"] = wall > 0 ? static_cast<double>(cnt.pairs) / wall : 0.0;
   j["particle_steps_per_second"] = wall > 0 ? static_cast<double>(cnt.particleSteps) / wall : 0.0;
+  j["stepping_seconds"] = steppingSeconds;
+  j["stepping_pairs_per_second"] =
+      steppingSeconds > 0 ? static_cast<double>(cnt.pairs - pairsBeforeStepping) / steppingSeconds : 0.0;
   j["time_stepping"] = nlohmann::json::object();
   j["time_stepping"]["mode"] = timeSteppingName(c.solver.timeStepping);
   j["time_stepping"]["sync_steps"] = cnt.syncSteps;

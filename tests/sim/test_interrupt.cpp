@@ -90,6 +90,18 @@ TEST(Interrupt, SignalsCheckpointAndRestartsEndByteForByteAsAnUninterruptedRun) 
     EXPECT_EQ(a[key], b[key]) << key;
   EXPECT_EQ(a["restarts"], 0);
   EXPECT_EQ(b["restarts"], 2);
+  // The time steps' own time and pairs: within the run's, without the set-up pass's pairs;
+  // a restarted session's cover only its own steps.
+  const auto steppingPairs = [](const nlohmann::json& s) {
+    return s["stepping_pairs_per_second"].get<double>() * s["stepping_seconds"].get<double>();
+  };
+  EXPECT_GT(a["stepping_seconds"].get<double>(), 0.0);
+  EXPECT_LE(a["stepping_seconds"].get<double>(), a["wall_seconds"].get<double>());
+  EXPECT_GT(steppingPairs(a), 0.0);
+  // Rounding of a rate times a time: ~1e-15 of the count, far below one pass's pairs.
+  EXPECT_LT(steppingPairs(a), a["neighbour_pairs"].get<double>() * (1.0 - 1e-9));
+  EXPECT_GT(steppingPairs(b), 0.0);
+  EXPECT_LT(steppingPairs(b), steppingPairs(a) * (1.0 - 1e-9));
   fs::remove_all(root);
 }
 

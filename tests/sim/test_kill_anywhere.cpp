@@ -61,7 +61,8 @@ std::map<std::string, std::string> comparedFiles(const fs::path& dir) {
 /// the checkpoint's path (each run is in its own directory).
 nlohmann::json comparedSummary(const fs::path& dir) {
   nlohmann::json j = summaryOf(dir);
-  for (const char* key : {"wall_seconds", "pairs_per_second", "particle_steps_per_second", "restarts", "checkpoint"})
+  for (const char* key : {"wall_seconds", "pairs_per_second", "particle_steps_per_second", "stepping_seconds",
+                          "stepping_pairs_per_second", "restarts", "checkpoint"})
     j.erase(key);
   return j;
 }
