@@ -61,7 +61,10 @@ class InterfaceLayer {
   /// paper Eq. 4) of the particles binned in `cells`.
   void advect(const Particles<D>& P, const CellList<D>& cells, double dt) {
     const auto n = static_cast<long>(size());
-#pragma omp parallel for schedule(static) if (n > 512)
+    // Each marker is an MLS interpolation over ~30 particles (1–2 µs): from 64 markers the
+    // work is worth the team's wake-up. The SEP case's 262 markers ran serially at 512, 4 %
+    // of its samples on 2 threads while the other thread waited.
+#pragma omp parallel for schedule(static) if (n > 64)
     for (long lf = 0; lf < n; ++lf) {
       const auto f = static_cast<std::size_t>(lf);
       const Vec<D> xf = position(f);

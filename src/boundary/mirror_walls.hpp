@@ -5,9 +5,13 @@
 #include <optional>
 #include <vector>
 
+#include <omp.h>
+
 #include "boundary/ghost_source.hpp"
 #include "boundary/velocity_program.hpp"
+#include "core/parallel.hpp"
 #include "core/particles.hpp"
+#include "core/scratch_vectors.hpp"
 
 namespace undex {
 
@@ -56,17 +60,34 @@ class MirrorWalls : public GhostSource<D> {
         const double d = w.side == 0 ? P.x[w.axis][j] - w.position : w.position - P.x[w.axis][j];
         return d >= 0.0 && d < reach;
       };
-      // Counted first, so that the arrays grow once per plane and not once per mirror.
-      std::size_t count = 0;
-      for (std::size_t j = 0; j < n; ++j) count += near(j) ? 1 : 0;
-      P.resizeState(n + count);
-      std::size_t g = n;
-      for (std::size_t j = 0; j < n; ++j) {
-        if (!near(j)) continue;
-        P.copyState(j, g);
-        P.x[w.axis][g] = 2.0 * w.position - P.x[w.axis][j];
-        P.v[w.axis][g] = 2.0 * w.velocity - P.v[w.axis][j];
-        ++g;
+      // Counted first, so that the arrays grow once per plane and not once per mirror. On
+      // T threads each counts a contiguous range, and its mirrors follow the earlier
+      // ranges': the same mirrors in the same order as on one thread.
+      const int threads = static_cast<long>(n) > kParallelThreshold ? omp_get_max_threads() : 1;
+      resizeGrowing(rangeStart_, static_cast<std::size_t>(threads) + 1);
+#pragma omp parallel num_threads(threads) if (threads > 1)
+      {
+        const auto t = static_cast<std::size_t>(omp_get_thread_num());
+        const auto nt = static_cast<std::size_t>(omp_get_num_threads());
+        const std::size_t first = n * t / nt, last = n * (t + 1) / nt;
+        std::size_t count = 0;
+        for (std::size_t j = first; j < last; ++j) count += near(j) ? 1 : 0;
+        rangeStart_[t + 1] = count;
+#pragma omp barrier
+#pragma omp single
+        {
+          rangeStart_[0] = n;
+          for (std::size_t u = 0; u < nt; ++u) rangeStart_[u + 1] += rangeStart_[u];
+          P.resizeState(rangeStart_[nt]);
+        }
+        std::size_t g = rangeStart_[t];
+        for (std::size_t j = first; j < last; ++j) {
+          if (!near(j)) continue;
+          P.copyState(j, g);
+          P.x[w.axis][g] = 2.0 * w.position - P.x[w.axis][j];
+          P.v[w.axis][g] = 2.0 * w.velocity - P.v[w.axis][j];
+          ++g;
+        }
       }
     }
   }
@@ -90,6 +111,8 @@ class MirrorWalls : public GhostSource<D> {
 
  private:
   std::vector<MirrorPlane> planes_;
+  /// Scratch of append: where each thread's mirrors start (no allocation once grown).
+  mutable std::vector<std::size_t> rangeStart_;
 };
 
 }  // namespace undex

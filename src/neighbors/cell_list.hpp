@@ -10,6 +10,8 @@
 #include <utility>
 #include <vector>
 
+#include <omp.h>
+
 #include "core/parallel.hpp"
 #include "core/scratch_vectors.hpp"
 #include "core/vec.hpp"
@@ -34,16 +36,21 @@ class CellList {
              double defaultRadius = 0.0) {
     n_ = n;
     radius_ = defaultRadius > 0.0 ? defaultRadius : cellSize;
+    const auto ln = static_cast<long>(n);
     for (int k = 0; k < D; ++k) {
-      lo_[k] = std::numeric_limits<double>::max();
-      double hi = std::numeric_limits<double>::lowest();
-      for (std::size_t i = 0; i < n; ++i) {
-        if (!std::isfinite(x[k][i])) continue;  // binned into an edge cell, never sizes the grid
-        lo_[k] = std::min(lo_[k], x[k][i]);
-        hi = std::max(hi, x[k][i]);
+      double lo = std::numeric_limits<double>::max(), hi = std::numeric_limits<double>::lowest();
+      const double* xk = x[k].data();
+      // min and max are exact: the same box on any number of threads.
+#pragma omp parallel for schedule(static) reduction(min : lo) reduction(max : hi) if (ln > kParallelThreshold)
+      for (long li = 0; li < ln; ++li) {
+        const double v = xk[li];
+        if (!std::isfinite(v)) continue;  // binned into an edge cell, never sizes the grid
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
       }
-      if (!(hi >= lo_[k])) lo_[k] = hi = 0.0;  // no particle, or none at a finite place
-      extent_[k] = std::min(hi - lo_[k], std::numeric_limits<double>::max());  // ±1e308 apart: not inf
+      if (!(hi >= lo)) lo = hi = 0.0;  // no particle, or none at a finite place
+      lo_[k] = lo;
+      extent_[k] = std::min(hi - lo, std::numeric_limits<double>::max());  // ±1e308 apart: not inf
     }
     // Keep the grid at most ~4 cells per particle: a particle flung far away must not
     // make the grid explode. A cell size that is not a positive finite number (from an h
@@ -62,22 +69,49 @@ class CellList {
     pad_ = 1e-300;
     for (int k = 0; k < D; ++k) pad_ = std::max(pad_, 1e-13 * (extent_[k] + cell_));
 
+    // A counting sort, stable in particle index. On T threads each takes a contiguous range
+    // of particles and counts them per cell; a particle's slot is then its cell's start,
+    // plus the counts of the earlier threads' ranges in that cell, plus its place in its own
+    // range: the same order as one thread's, whatever T.
     cellOf_.resize(n);
-    assignGrowing(cellStart_, nCells + 1, Index{0});
-    const auto ln = static_cast<long>(n);
-#pragma omp parallel for schedule(static) if (ln > kParallelThreshold)
-    for (long li = 0; li < ln; ++li) {
-      const auto i = static_cast<std::size_t>(li);
-      Vec<D> p;
-      for (int k = 0; k < D; ++k) p[k] = x[k][i];
-      cellOf_[i] = static_cast<Index>(linearCell(cellCoords(p)));
-    }
-    for (std::size_t i = 0; i < n; ++i) ++cellStart_[cellOf_[i] + 1];
-    for (std::size_t c = 0; c < nCells; ++c) cellStart_[c + 1] += cellStart_[c];
     order_.resize(n);
-    reserveGrowing(cursor_, nCells);
-    cursor_.assign(cellStart_.begin(), cellStart_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) order_[cursor_[cellOf_[i]]++] = static_cast<Index>(i);
+    assignGrowing(cellStart_, nCells + 1, Index{0});
+    const int threads = ln > kParallelThreshold ? omp_get_max_threads() : 1;
+    assignGrowing(threadCounts_, static_cast<std::size_t>(threads) * nCells, Index{0});
+#pragma omp parallel num_threads(threads) if (threads > 1)
+    {
+      const auto t = static_cast<std::size_t>(omp_get_thread_num());
+      const auto nt = static_cast<std::size_t>(omp_get_num_threads());
+      const std::size_t first = n * t / nt, last = n * (t + 1) / nt;
+      Index* counts = threadCounts_.data() + t * nCells;
+      for (std::size_t i = first; i < last; ++i) {
+        Vec<D> p;
+        for (int k = 0; k < D; ++k) p[k] = x[k][i];
+        const auto c = static_cast<Index>(linearCell(cellCoords(p)));
+        cellOf_[i] = c;
+        ++counts[c];
+      }
+#pragma omp barrier
+      // Each cell's count, and each thread's offset within the cell.
+#pragma omp for schedule(static)
+      for (long lc = 0; lc < static_cast<long>(nCells); ++lc) {
+        const auto c = static_cast<std::size_t>(lc);
+        Index run = 0;
+        for (std::size_t u = 0; u < nt; ++u) {
+          Index& k = threadCounts_[u * nCells + c];
+          const Index here = k;
+          k = run;
+          run += here;
+        }
+        cellStart_[c + 1] = run;
+      }
+#pragma omp single
+      for (std::size_t c = 0; c < nCells; ++c) cellStart_[c + 1] += cellStart_[c];
+      for (std::size_t i = first; i < last; ++i) {
+        const Index c = cellOf_[i];
+        order_[cellStart_[c] + counts[c]++] = static_cast<Index>(i);
+      }
+    }
     // The positions again in cell order, so a sweep over a run of candidates reads them
     // contiguously instead of through order().
     for (int k = 0; k < D; ++k) sortedX_[k].resize(n);
@@ -342,7 +376,8 @@ class CellList {
   double pad_ = 0.0;  ///< rounding allowance of the cell arithmetic, ~1e-13 of the grid extent
   Vec<D> lo_{}, extent_{};
   std::array<long, D> dims_{};
-  std::vector<Index> cellOf_, cellStart_, order_, cursor_;
+  std::vector<Index> cellOf_, cellStart_, order_;
+  std::vector<Index> threadCounts_;  ///< the counting sort's counts, then offsets, per thread and cell
   std::array<std::vector<double>, D> sortedX_;
 };
 

@@ -11,8 +11,11 @@
 #include <utility>
 #include <vector>
 
+#include <omp.h>
+
 #include "support/particle_fixtures.hpp"
 #include "boundary/mirror_walls.hpp"
+#include "core/parallel.hpp"
 #include "core/particles.hpp"
 
 namespace undex {
@@ -195,6 +198,37 @@ TEST(MirrorWalls, LatticeBoxGetsAFullGhostLayer) {
   P.resizeState(P.nReal);
   walls.append(P, 0.05);
   EXPECT_EQ(P.size(), 50u);
+}
+
+TEST(MirrorWalls, TheLayerIsTheSameOnAnyNumberOfThreads) {
+  // Above kParallelThreshold each thread mirrors a range of the particles: the mirrors,
+  // their order and every field must be one thread's, on 1, 2 and 3 threads.
+  Particles<2> ref;
+  for (int b = 0; b < 120; ++b)
+    for (int a = 0; a < 60; ++a)  // 7200 particles, jittered off the lattice
+      addReal(ref, (0.5 + a + 0.3 * std::sin(7.0 * a + b)) / 60.0, (0.5 + b + 0.3 * std::cos(a + 3.0 * b)) / 60.0,
+              0.01 * a, -0.02 * b);
+  ASSERT_GT(static_cast<long>(ref.size()), kParallelThreshold);
+  const MirrorWalls<2> walls(boxPlanes());
+  const int saved = omp_get_max_threads();
+  std::vector<Particles<2>> layers;
+  for (const int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    Particles<2> P = ref;
+    walls.append(P, 0.05);
+    layers.push_back(std::move(P));
+  }
+  omp_set_num_threads(saved);
+  ASSERT_GT(layers[0].size(), ref.size() + 1000);  // the fixture has a layer to compare
+  for (std::size_t t = 1; t < layers.size(); ++t) {
+    ASSERT_EQ(layers[t].size(), layers[0].size());
+    for (std::size_t i = 0; i < layers[0].size(); ++i) {
+      const State a = stateOf(layers[0], i), b = stateOf(layers[t], i);
+      EXPECT_TRUE(std::tie(a.m, a.x, a.y, a.vx, a.vy, a.rho, a.e, a.h, a.p, a.c, a.mat, a.id) ==
+                  std::tie(b.m, b.x, b.y, b.vx, b.vy, b.rho, b.e, b.h, b.p, b.c, b.mat, b.id))
+          << "particle " << i << " on " << t + 1 << " threads";
+    }
+  }
 }
 
 TEST(MirrorWalls, MirrorsAlreadyPresentAreMirroredToo) {

@@ -13,6 +13,9 @@
 #include <type_traits>
 #include <vector>
 
+#include <omp.h>
+
+#include "core/parallel.hpp"
 #include "core/vec.hpp"
 #include "neighbors/cell_list.hpp"
 
@@ -324,6 +327,34 @@ TYPED_TEST(CellListRandom, BadRadiiAndPositionsStayInsideTheArrays) {
       for (const double r : {kRadius<D>, -kRadius<D>, nan, inf}) EXPECT_LE(candidatesChecked<D>(cl, p, r), n);
     }
   }
+}
+
+TYPED_TEST(CellListRandom, OrderIsByCellThenIndexOnAnyNumberOfThreads) {
+  // The counting sort splits the particles among the threads (above kParallelThreshold):
+  // its order must be one thread's, by cell and then by index, on 1, 2 and 3 threads.
+  constexpr int D = TypeParam::value;
+  const std::size_t n = 3 * static_cast<std::size_t>(kParallelThreshold) + 17;
+  const auto x = randomCloud<D>(n, 2, 23);
+  std::vector<std::vector<std::uint32_t>> orders;
+  const int saved = omp_get_max_threads();
+  for (const int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    CellList<D> cl;
+    cl.build(x, n + 2, 0.7 * kRadius<D>, kRadius<D>);
+    orders.emplace_back(cl.order().begin(), cl.order().end());
+    // By cell then index: each cell's run ascends, and every particle is in its cell's run.
+    std::size_t seen = 0;
+    for (std::size_t c = 0; c < cl.cellCount(); ++c) {
+      const auto members = cl.particlesOf(c);
+      EXPECT_TRUE(std::is_sorted(members.begin(), members.end())) << "cell " << c << ", " << threads << " threads";
+      seen += members.size();
+    }
+    EXPECT_EQ(seen, n + 2);
+    expectPermutation(cl, n + 2);
+  }
+  omp_set_num_threads(saved);
+  EXPECT_EQ(orders[0], orders[1]);
+  EXPECT_EQ(orders[0], orders[2]);
 }
 
 TEST(CellList, OrderIsByCellThenIndex1D) {
