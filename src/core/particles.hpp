@@ -129,6 +129,9 @@ struct Particles {
   /// Rate of work done on the particle by mirror particles (walls, axis, pistons) and by
   /// the interface repulsion [W]: the part of d/dt[m(e + v²/2)] that they cause.
   std::vector<double> boundaryPower;
+  /// v·a at the evaluation [W/kg]: the specific rate of work of every force on the
+  /// particle, with the velocity the right-hand side saw (CompatibleEnergy).
+  std::vector<double> workRate;
   std::vector<std::uint8_t> fallback;  ///< 1 when the MLS matrix was ill-conditioned
 
   // Diagnostics (owned only): the largest pressure the particle has seen after a step,
@@ -163,6 +166,7 @@ struct Particles {
     f(FieldInfo{.name = "dh", .role = R::Derivative}, ps.dh...);
     f(FieldInfo{.name = "max_mu", .role = R::Derivative, .range = FieldRange::NonNegative}, ps.maxMu...);
     f(FieldInfo{.name = "boundary_power", .role = R::Derivative}, ps.boundaryPower...);
+    f(FieldInfo{.name = "work_rate", .role = R::Derivative}, ps.workRate...);
     f(FieldInfo{.name = "fallback", .role = R::Derivative}, ps.fallback...);
     f(FieldInfo{.name = "peak_p", .role = R::Diagnostic, .fill = -std::numeric_limits<double>::infinity(),
                 .range = FieldRange::NotNaN},

@@ -10,6 +10,7 @@
 
 #include "core/parallel.hpp"
 #include "core/particles.hpp"
+#include "integrate/compatible_energy.hpp"
 
 namespace undex {
 
@@ -27,6 +28,8 @@ namespace undex {
 template <int D>
 class BlockSteps {
  public:
+  /// Whether the closing kick adds compatibleHeat (solver.compatible_energy).
+  void setCompatibleEnergy(bool on) { compatible_ = on; }
   static constexpr int kTickBits = 40;
   static constexpr std::int64_t kTicks = std::int64_t{1} << kTickBits;  ///< one big step
   static constexpr double kTickSeconds = 1.0 / static_cast<double>(kTicks);  ///< 2^−40: scaling by it is exact
@@ -38,6 +41,8 @@ class BlockSteps {
     eHalf_.resize(n);
     hHalf_.resize(n);
     powerBegin_.resize(n);
+    kinetic0_.resize(n);
+    workRate0_.resize(n);
     begin_.assign(n, 0);
     end_.assign(n, 0);
     dtBig_ = dtBig;
@@ -77,6 +82,10 @@ class BlockSteps {
     begin_[i] = now_;
     end_[i] = now_ + len;
     const double half = 0.5 * seconds(len);
+    double ke = 0.0;
+    for (int k = 0; k < D; ++k) ke += P.v[k][i] * P.v[k][i];
+    kinetic0_[i] = 0.5 * ke;
+    workRate0_[i] = P.workRate[i];
     for (int k = 0; k < D; ++k) vHalf_[k][i] = P.v[k][i] + half * P.a[k][i];
     rhoHalf_[i] = P.rho[i] + half * P.drho[i];
     eHalf_[i] = P.e[i] + half * P.de[i];
@@ -109,9 +118,14 @@ class BlockSteps {
   /// evaluated (LeapFrog::finalKick).
   void close(Particles<D>& P, std::size_t i) const {
     const double half = 0.5 * seconds(end_[i] - begin_[i]);
-    for (int k = 0; k < D; ++k) P.v[k][i] = vHalf_[k][i] + half * P.a[k][i];
+    double ke = 0.0;
+    for (int k = 0; k < D; ++k) {
+      P.v[k][i] = vHalf_[k][i] + half * P.a[k][i];
+      ke += P.v[k][i] * P.v[k][i];
+    }
     P.rho[i] = rhoHalf_[i] + half * P.drho[i];
     P.e[i] = eHalf_[i] + half * P.de[i];
+    if (compatible_) P.e[i] += compatibleHeat(half, workRate0_[i], P.workRate[i], kinetic0_[i], 0.5 * ke);
     P.h[i] = hHalf_[i] + half * P.dh[i];
   }
 
@@ -147,6 +161,8 @@ class BlockSteps {
   std::array<std::vector<double>, D> vHalf_;
   std::vector<double> rhoHalf_, eHalf_, hHalf_;
   std::vector<double> powerBegin_;
+  bool compatible_ = true;
+  std::vector<double> kinetic0_, workRate0_;  ///< ½|v|² and v·a at each step's start
 };
 
 }  // namespace undex

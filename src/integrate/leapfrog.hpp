@@ -6,6 +6,7 @@
 
 #include "core/parallel.hpp"
 #include "core/particles.hpp"
+#include "integrate/compatible_energy.hpp"
 
 namespace undex {
 
@@ -16,6 +17,8 @@ namespace undex {
 template <int D>
 class LeapFrog {
  public:
+  /// Whether the closing kick adds compatibleHeat (solver.compatible_energy).
+  void setCompatibleEnergy(bool on) { compatible_ = on; }
   /// First half kick, drift, and prediction of the state at n+1.
   void kickDrift(Particles<D>& P, double dt) {
     const std::size_t n = P.nReal;
@@ -24,6 +27,10 @@ class LeapFrog {
 #pragma omp parallel for schedule(static) if (static_cast<long>(n) > kParallelThreshold)
     for (long li = 0; li < static_cast<long>(n); ++li) {
       const auto i = static_cast<std::size_t>(li);
+      double ke = 0.0;
+      for (int k = 0; k < D; ++k) ke += P.v[k][i] * P.v[k][i];
+      kinetic0_[i] = 0.5 * ke;
+      workRate0_[i] = P.workRate[i];
       for (int k = 0; k < D; ++k) {
         vHalf_[k][i] = P.v[k][i] + half * P.a[k][i];
         P.x[k][i] += dt * vHalf_[k][i];
@@ -45,9 +52,14 @@ class LeapFrog {
 #pragma omp parallel for schedule(static) if (static_cast<long>(n) > kParallelThreshold)
     for (long li = 0; li < static_cast<long>(n); ++li) {
       const auto i = static_cast<std::size_t>(li);
-      for (int k = 0; k < D; ++k) P.v[k][i] = vHalf_[k][i] + half * P.a[k][i];
+      double ke = 0.0;
+      for (int k = 0; k < D; ++k) {
+        P.v[k][i] = vHalf_[k][i] + half * P.a[k][i];
+        ke += P.v[k][i] * P.v[k][i];
+      }
       P.rho[i] = rhoHalf_[i] + half * P.drho[i];
       P.e[i] = eHalf_[i] + half * P.de[i];
+      if (compatible_) P.e[i] += compatibleHeat(half, workRate0_[i], P.workRate[i], kinetic0_[i], 0.5 * ke);
       P.h[i] = hHalf_[i] + half * P.dh[i];
     }
   }
@@ -58,9 +70,13 @@ class LeapFrog {
     rhoHalf_.resize(n);
     eHalf_.resize(n);
     hHalf_.resize(n);
+    kinetic0_.resize(n);
+    workRate0_.resize(n);
   }
   std::array<std::vector<double>, D> vHalf_;
   std::vector<double> rhoHalf_, eHalf_, hHalf_;
+  bool compatible_ = true;
+  std::vector<double> kinetic0_, workRate0_;  ///< ½|v|² and v·a at the step's start
 };
 
 }  // namespace undex

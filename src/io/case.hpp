@@ -121,6 +121,10 @@ struct SolverSpec {
   /// individual: the deepest rung at a synchronisation, so the big step is at most
   /// 2^maxRung times the smallest particle step.
   int maxRung = 6;
+  /// Each kick-drift-kick step conserves total energy (CompatibleEnergy, Owen 2014): the
+  /// thermal energy takes up the kinetic energy the kicks add beyond the work the
+  /// right-hand sides counted. false: the paper's plain leap-frog.
+  bool compatibleEnergy = true;
   /// Above this 1-norm condition estimate of M_i the particle falls back to the kernel gradient.
   double mlsConditionLimit = 1e8;
   /// mls_conservative only: where the neighbours sample the support worse than this in

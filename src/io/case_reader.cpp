@@ -202,7 +202,7 @@ SolverSpec readSolver(const TableReader& root) {
     return spec;
   }
   s->allowOnly({"formulation", "mls_condition_limit", "h_sampling_floor", "time_stepping", "limiter_ratio",
-                "max_rung"});
+                "max_rung", "compatible_energy"});
   const std::string formulation = s->choice("formulation", {"mls", "conservative", "mls_conservative"}, "mls");
   for (const auto f : {Formulation::Mls, Formulation::Conservative, Formulation::MlsConservative})
     if (formulation == formulationName(f)) spec.formulation = f;
@@ -221,6 +221,7 @@ SolverSpec readSolver(const TableReader& root) {
   if (spec.limiterRatio == 1 || (spec.limiterRatio & (spec.limiterRatio - 1)) != 0)
     s->fail("limiter_ratio", fmt::format("must be 0 (no limiter) or a power of two from 2 to 64, got {}", spec.limiterRatio));
   spec.maxRung = static_cast<int>(s->integer("max_rung", spec.maxRung, Range::between(0.0, true, 20.0, true)));
+  spec.compatibleEnergy = s->boolean("compatible_energy", spec.compatibleEnergy);
   return spec;
 }
 

@@ -135,6 +135,7 @@ std::string resolvedCaseToml(const CaseSpec& c) {
   solver.insert("time_stepping", timeSteppingName(c.solver.timeStepping));
   solver.insert("limiter_ratio", c.solver.limiterRatio);
   solver.insert("max_rung", c.solver.maxRung);
+  solver.insert("compatible_energy", c.solver.compatibleEnergy);
   root.insert("solver", std::move(solver));
 
   toml::table materials;

@@ -64,7 +64,8 @@ struct OutputProgress {
 ///                    every field of the registry (Particles::zipFields): the state of
 ///                    the real particles and of the mirror particles the last evaluate()
 ///                    made, the derivatives of that evaluate() (a, ρ̇, ė, ḣ start the next
-///                    kick-drift; max|μ|, c and a set the next dt; boundaryPower and
+///                    kick-drift; max|μ|, c and a set the next dt; work_rate, v·a,
+///                    starts the next step's compatible heat; boundaryPower and
 ///                    fallback are outputs of it) and the peak-pressure envelope (peak_p,
 ///                    peak_t, peak_x of each real particle); nReal
 ///   cells_           rebuilt from the saved P_ with the saved cell size and query

@@ -68,6 +68,8 @@ Simulation<D>::Simulation(const CaseSpec& c) : case_(c), t_(c.time.start) {
   opt_.conditionLimit = c.solver.mlsConditionLimit;
   opt_.hSamplingFloor = c.solver.hSamplingFloor;
   limits_ = TimeStepLimits{c.time.cfl, c.time.accelFactor};
+  integrator_.setCompatibleEnergy(c.solver.compatibleEnergy);
+  blocks_.setCompatibleEnergy(c.solver.compatibleEnergy);
 
   // The ghost sources, in the order they append: the radial piston (it mirrors owned
   // particles only), the symmetry axis, then the walls and pistons, each of which mirrors
@@ -538,6 +540,14 @@ void Simulation<D>::evaluate(ActiveSpan active) {
   counters_.pairs += st.pairs;
   counters_.fallbacks += st.fallbacks;
   if (!layer_.empty()) layer_.addForce(P_, active);
+  const auto na = static_cast<long>(active.size(P_.nReal));
+#pragma omp parallel for schedule(static) if (na > kParallelThreshold)
+  for (long a = 0; a < na; ++a) {
+    const std::size_t i = active(static_cast<std::size_t>(a));
+    double q = 0.0;
+    for (int k = 0; k < D; ++k) q += P_.v[k][i] * P_.a[k][i];
+    P_.workRate[i] = q;
+  }
   boundaryPower_ = 0.0;  // mirrors and interface force, in memory order
   for (std::size_t i = 0; i < P_.nReal; ++i) boundaryPower_ += P_.boundaryPower[i];
 }

@@ -53,6 +53,7 @@ Particles<2> twoParticles() {
     P.de[i] = 1.3e4 * s;
     P.h[i] = 0.01;
     P.dh[i] = 1e-3 / s;
+    P.workRate[i] = P.v[0][i] * P.a[0][i] + P.v[1][i] * P.a[1][i];  // as evaluate() sets it
   }
   return P;
 }
@@ -115,6 +116,52 @@ TEST(BlockSteps, UnderConstantDerivativesEveryRungIsExact) {
       EXPECT_NEAR(P.v[k][i], P0.v[k][i] + P0.a[k][i] * big, 1e-15 * std::fabs(P0.v[k][i]) + 1e-18);
     }
   EXPECT_NEAR(P.rho[1], P0.rho[1] + P0.drho[1] * big, 1e-12 * P0.rho[1]);
+}
+
+TEST(BlockSteps, CompatibleHeatMakesEachStepConserveItsTotalEnergy) {
+  // A step whose acceleration jumps from a0 to a1 (a shock arriving): the kicks give the
+  // particle ½|v1|² − ½|v0|² of kinetic energy, and its heat takes ½τ(ė0 + ė1) plus the
+  // compatible heat, so that e + ½|v|² changes by ½τ[(ė + ṽ·a)0 + (ė + ṽ·a)1] exactly.
+  // For a constant ė that heat is −τ²/8 |a1 − a0|² (docs/theory.md, Compatible energy).
+  const double tau = 2.5e-7;
+  for (const bool blocks : {false, true}) {
+    Particles<2> P = twoParticles();
+    const Particles<2> P0 = P;
+    LeapFrog<2> lf;
+    BlockSteps<2> b;
+    if (blocks) {
+      b.startBigStep(2, tau);
+      for (std::size_t i = 0; i < 2; ++i) b.open(P, i, kT);
+      b.driftTo(P, kT);
+    } else {
+      lf.kickDrift(P, tau);
+    }
+    const double a1[2][2] = {{-4.0e5, 2.2e5}, {1.5e5, -7.0e4}};  // [particle][axis]
+    for (std::size_t i = 0; i < 2; ++i) {
+      P.a[0][i] = a1[i][0];
+      P.a[1][i] = a1[i][1];
+      P.workRate[i] = P.v[0][i] * P.a[0][i] + P.v[1][i] * P.a[1][i];  // ṽ1·a1, ṽ1 predicted
+    }
+    const std::vector<double> q1 = P.workRate;
+    if (blocks) {
+      for (std::size_t i = 0; i < 2; ++i) b.close(P, i);
+    } else {
+      lf.finalKick(P, tau);
+    }
+    for (std::size_t i = 0; i < 2; ++i) {
+      auto ke = [](const Particles<2>& Q, std::size_t j) {
+        return 0.5 * (Q.v[0][j] * Q.v[0][j] + Q.v[1][j] * Q.v[1][j]);
+      };
+      const double total = (P.e[i] + ke(P, i)) - (P0.e[i] + ke(P0, i));
+      const double work = 0.5 * tau * ((P0.de[i] + P0.workRate[i]) + (P.de[i] + q1[i]));
+      // Bound: e ≈ 5e5 J/kg carries the sum, so its rounding, ~1e-10 J/kg, is the error.
+      EXPECT_NEAR(total, work, 1e-9) << (blocks ? "blocks" : "leap-frog") << ", particle " << i;
+      const double da0 = a1[i][0] - P0.a[0][i], da1 = a1[i][1] - P0.a[1][i];
+      const double plain = P0.e[i] + 0.5 * tau * (P0.de[i] + P.de[i]);
+      EXPECT_NEAR(P.e[i] - plain, -tau * tau / 8.0 * (da0 * da0 + da1 * da1), 1e-9)
+          << (blocks ? "blocks" : "leap-frog") << ", particle " << i;
+    }
+  }
 }
 
 TEST(BlockSteps, AShortenedStepIsTheShortStepFromTheOutset) {

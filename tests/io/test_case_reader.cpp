@@ -306,6 +306,11 @@ TEST(CaseReader, TimeSteppingKeys) {
   EXPECT_EQ(errorOf(kSod, {"solver.limiter_ratio=1"}).key(), "solver.limiter_ratio");
   EXPECT_EQ(errorOf(kSod, {"solver.max_rung=21"}).key(), "solver.max_rung");
   EXPECT_EQ(errorOf(kSod, {"solver.time_stepping=block"}).key(), "solver.time_stepping");
+  EXPECT_TRUE(d.solver.compatibleEnergy);
+  const CaseSpec plain = readCaseText(kSod, "sod.toml", {"solver.compatible_energy=false"});
+  EXPECT_FALSE(plain.solver.compatibleEnergy);
+  EXPECT_EQ(errorOf(kSod, {"solver.compatible_energy=1"}).key(), "solver.compatible_energy");
+  EXPECT_FALSE(readCaseText(resolvedCaseToml(plain), "case.toml", {}).solver.compatibleEnergy);
   // The resolved case carries the keys, and reads back to the same values.
   const CaseSpec back = readCaseText(resolvedCaseToml(c), "case.toml", {});
   EXPECT_EQ(back.solver.timeStepping, TimeStepping::Individual);

@@ -162,21 +162,43 @@ double energyError(const CaseSpec& c) {
 }
 
 TEST(IndividualSteps, TheLimiterKeepsTheEnergyOfAStrongBlast) {
-  // Measured: global steps 3.1e-5; individual with the limiter (ratio 2, and 1 in
-  // compression) 2.3e-5; with ratio 2 alone 2.3e-4, 4 alone 2.6e-3; without a limiter the
-  // gas ends with 2.95 times the energy it started with, the blast front running into gas
-  // on steps ~2^6 times too long.
-  const double global = std::fabs(energyError(hotSlab({"solver.time_stepping=\"global\""})));
-  const double limited = std::fabs(energyError(hotSlab({})));
-  const double unlimited = std::fabs(energyError(hotSlab({"solver.limiter_ratio=0"})));
-  std::printf("energy error of the hot slab: global %.3g, limited %.3g, no limiter %.3g\n", global, limited,
-              unlimited);
+  // The paper's plain leap-frog (solver.compatible_energy = false) shows the truncation
+  // error of the steps in its energy. Measured: global steps 3.1e-5; individual with the
+  // limiter (ratio 2, and 1 in compression) 2.3e-5; with ratio 2 alone 2.3e-4, 4 alone
+  // 2.6e-3; without a limiter the gas ends with 2.95 times the energy it started with, the
+  // blast front running into gas on steps ~2^6 times too long.
+  const char* plain = "solver.compatible_energy=false";
+  const double global = std::fabs(energyError(hotSlab({"solver.time_stepping=\"global\"", plain})));
+  const double limited = std::fabs(energyError(hotSlab({plain})));
+  const double unlimited = std::fabs(energyError(hotSlab({"solver.limiter_ratio=0", plain})));
+  std::printf("energy error of the hot slab, plain leap-frog: global %.3g, limited %.3g, no limiter %.3g\n", global,
+              limited, unlimited);
   // Bounds: 1e-4 is the energy balance the explosive cases are held to (docs/validation.md),
   // 3-4 times what either stepping measures here; the unlimited error must be at least 100
   // times the limited one for the limiter to be shown to matter.
   EXPECT_LT(global, 1e-4);
   EXPECT_LT(limited, 1e-4);
   EXPECT_GT(unlimited, 100.0 * limited);
+}
+
+TEST(IndividualSteps, CompatibleEnergyLeavesOnlyTheCouplingOfTheRungs) {
+  // With compatible energy (the default) each step conserves its particle's total energy
+  // to round-off: global steps keep the whole balance to round-off, and what individual
+  // steps leave is the coupling of the pairs across rungs (docs/theory.md).
+  const double global = std::fabs(energyError(hotSlab({"solver.time_stepping=\"global\""})));
+  const double limited = std::fabs(energyError(hotSlab({})));
+  std::printf("energy error of the hot slab, compatible energy: global %.3g, limited %.3g\n", global, limited);
+  // Bounds: global steps measure 8.5e-15, round-off of the heat and kinetic energy
+  // exchanged over the run's steps; 1e-11 is far below the plain leap-frog's 3.1e-5 and
+  // leaves room for another compiler's rounding. The limited run is held to the explosive
+  // cases' 1e-4 (it measures 1.5e-5).
+  EXPECT_LT(global, 1e-11);
+  EXPECT_LT(limited, 1e-4);
+  // Without a limiter the blast runs into gas on steps ~2^6 times too long. The kinetic
+  // energy those kicks create beyond the work counted is taken from the gas's heat, which
+  // goes negative: the run stops on its collapsed step instead of ending with its energy
+  // tripled.
+  EXPECT_THROW(energyError(hotSlab({"solver.limiter_ratio=0"})), std::exception);
 }
 
 }  // namespace
