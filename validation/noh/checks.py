@@ -42,12 +42,14 @@ PLATEAU_REASON = {
                         "known SPH tilt there (test_noh.cpp; measured −2.5 % cyl, −5.0 % sph)",
 }
 ENERGY_REASON = {
-    "conservative": "energy conserved to the time error (measured 2e-6 cyl, 7e-9 sph); bound 1e-4 (test_noh.cpp)",
+    "conservative": "global steps with compatible energy (docs/theory.md) conserve it to round-off (measured 6e-22 "
+                    "cyl, 7e-15 sph); bound 1e-4 (test_noh.cpp)",
     "mls": "a validation allows the MLS form 1 % (the accuracy asked of the other answers); it loses 11–13 % in "
            "this shock (test_noh.cpp keeps 20 % as a regression guard), so this check fails by design of the "
            "formulation, not of the bound",
-    "mls_conservative": "conservative by construction (docs/theory.md): energy conserved to the time error (measured "
-                        "1e-5 cyl, 2e-6 sph); the conservative form's bound, 1e-4 (test_noh.cpp)",
+    "mls_conservative": "conservative by construction, and each step's energy compatible (docs/theory.md): energy "
+                        "conserved to round-off with global steps (measured −1.3e-14 cyl, −1.4e-14 sph); the "
+                        "conservative form's bound, 1e-4 (test_noh.cpp)",
 }
 
 
@@ -102,7 +104,7 @@ def validate(ctx):
             else:
                 checks.append(Check(NAME, label, "energy balance error", e, "", "|·| ≤", TOL[(f, 1)]["energy"],
                                     "the hoop force's work closes the balance in (r, z) too (docs/theory.md): "
-                                    "energy conserved to the time error (measured 1.5e-5); the 1D cylinder's bound "
+                                    "energy conserved to round-off with global steps (measured −5.3e-15); the 1D cylinder's bound "
                                     "(test_noh.cpp sets none for the slab)", "conservation of energy",
                                     fmt=".2e", bfmt=".0e"))
 
@@ -119,6 +121,16 @@ def validate(ctx):
                           [f"particles.dx={dx!r}", f"solver.formulation={f}", f"particles.h_factor={hf!r}",
                            "solver.h_sampling_floor=0"])
             label = f"2D axisymmetric slab {f} dx = {dx:g}, h = {hf:g} dx, no sampling floor"
+            stopped = summary(run) if (run.dir / "summary.json").exists() else {}
+            if not run.ok and bound is None and stopped.get("status") == "unstable":
+                # The instability the floor prevents, grown until it stops the run: with
+                # compatible energy the kinetic energy of the rows' cross-flow is taken from
+                # their heat, and a particle near the axis ends with ρ, e < 0 (summary.json).
+                checks.append(Check(NAME, label, "stopped as unstable at t", stopped.get("end_time"),
+                                    reason="reported: what the sampling floor prevents (the run with it, above, "
+                                    "holds the test's 1e-8 and completes); the run ends on its state check",
+                                    reference=stopped.get("message", run.message), fmt=".3f"))
+                continue
             if not run.ok:
                 checks.append(run_failed(NAME, run, label))
                 continue

@@ -14,10 +14,11 @@ REFERENCE = ("the 1D cylindrical run (the paper's Figs. 1–2 compare the same t
 ENERGY = {
     "mls": (0.01, "a validation allows the MLS form 1 % (the accuracy asked of the other answers; test_piston.cpp "
                   "prints the balance and sets no bound)"),
-    "mls_conservative": (1e-3, "the conservative MLS form conserves energy pair by pair (docs/theory.md), so the "
-                               "balance with the piston's work closes to the time error (measured −4.1e-5 1D, "
-                               "9.9e-5 2D at 0.25 mm); the conservative form's bound for a piston into water, 1e-3 "
-                               "(test_water_shock.cpp)"),
+    "mls_conservative": (1e-3, "the conservative MLS form conserves energy pair by pair and each step's energy is "
+                               "compatible (docs/theory.md), so the balance with the piston's work closes to "
+                               "round-off while the particles share one rung (measured −4.0e-16 1D, −1.3e-14 2D at "
+                               "0.25 mm, in both step modes); the conservative form's bound for a piston into "
+                               "water, 1e-3 (test_water_shock.cpp)"),
 }
 
 

@@ -84,7 +84,8 @@ def _run_checks(ctx, label, run, outdir, lines):
                         1e-3 if conservative else 0.01,
                         "the case's conservative MLS form conserves Σ m (e + v²/2) pair by pair, the chemical energy "
                         "included; the mirrors' and the interface repulsion's work is W, the pressure floor acts "
-                        "only through p: what is left is the time integration across the burn front, bound 1e-3 as "
+                        "only through p, and each step conserves its particle's energy (compatible energy, "
+                        "docs/theory.md): what is left is the coupling of the pairs across rungs, bound 1e-3 as "
                         "in the TNT slab (test_sep_cylinder.cpp)" if conservative else
                         "a validation allows the MLS form 1 % (the accuracy asked of the other answers; no test "
                         "sets a bound here)", "conservation of energy, the chemical energy e0 included; "

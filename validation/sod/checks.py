@@ -16,13 +16,14 @@ L1_REASON = ("the L1 error is dominated by the smeared shock and contact (a few 
              "(1/400) and 0.006 (1/800); the bound allows 20 % above those (tests/validation/test_sod.cpp)")
 ENERGY_BOUND = {"conservative": 1e-5, "mls": 5e-3, "mls_conservative": 1e-5}
 ENERGY_REASON = {
-    "conservative": "fixed walls: the conservative form conserves Σ m (e + v²/2) up to the leap-frog's O(dt²) "
-                    "error (measured 7e-7); bound 1e-5 (test_sod.cpp)",
+    "conservative": "fixed walls: the conservative form with compatible energy (docs/theory.md) conserves "
+                    "Σ m (e + v²/2) to round-off (measured −1.4e-14, 1.3e-14; the plain leap-frog's O(dt²) error "
+                    "was 7e-7); bound 1e-5 (test_sod.cpp)",
     "mls": "the MLS form is not conservative: the DESIGN's prototype drifted 0.2 %; bound 0.5 % (test_sod.cpp; "
            "tighter than the 1 % allowed the MLS form elsewhere)",
     "mls_conservative": "fixed walls: the conservative MLS form's pair terms are antisymmetric (docs/theory.md), so it "
-                        "conserves Σ m (e + v²/2) up to the leap-frog's O(dt²) error like the conservative form "
-                        "(measured 7.8e-7 at 1/400, 3.2e-7 at 1/800); the conservative form's bound, 1e-5",
+                        "conserves Σ m (e + v²/2) to round-off with compatible energy, like the conservative form "
+                        "(measured −1.1e-14 at 1/400, 6.3e-15 at 1/800); the conservative form's bound, 1e-5",
 }
 
 

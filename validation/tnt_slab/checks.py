@@ -31,12 +31,14 @@ SPEED_WHY = {
                         "P_CJ/2 point forward",
 }
 ENERGY_WHY = {
-    "conservative": "the chemical energy e0 is in e from the start, so Σ m (e + v²/2) is conserved up to the time "
-                    "integration across the burn front: bound 1e-3 (test_tnt_slab.cpp)",
+    "conservative": "the chemical energy e0 is in e from the start, and each step conserves its particle's energy "
+                    "(compatible energy, docs/theory.md), so Σ m (e + v²/2) is conserved up to the coupling of "
+                    "the pairs across rungs: bound 1e-3 (test_tnt_slab.cpp)",
     "mls": "a validation allows the MLS form 1 % (the accuracy asked of the detonation speed); the formulation "
            "gains 1.0–1.4 % at this strong front (test_tnt_slab.cpp keeps 5 % as a regression guard)",
-    "mls_conservative": "the conservative MLS form conserves Σ m (e + v²/2) pair by pair, so only the time "
-                        "integration across the burn front is left: bound 1e-3, as the conservative form "
+    "mls_conservative": "the conservative MLS form conserves Σ m (e + v²/2) pair by pair and each step its "
+                        "particle's energy (compatible energy), so only the coupling of the pairs across rungs is "
+                        "left (round-off with global steps): bound 1e-3, as the conservative form "
                         "(test_tnt_slab.cpp)",
 }
 

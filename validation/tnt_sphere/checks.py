@@ -122,7 +122,8 @@ def _octant(ctx):
                         "of π R³ / 6); bound 0.1 %", "m = ρ0 · π R³ / 6, e0 = 4.294 MJ/kg", fmt="+.3f", bfmt="g"))
     checks.append(Check(NAME, "3D octant dx = 1 mm", "energy balance error",
                         summary(octant)["conservation"]["energy_balance_error"], "", "|·| ≤", 1e-3,
-                        "the conservative MLS form conserves energy pair by pair; bound 1e-3 as the other "
-                        "mls_conservative cases (measured 2.4e-4)", "(E − E0 − W)/max(|E0|, |E|, |W|) from summary.json",
+                        "the conservative MLS form conserves energy pair by pair and each step its particle's "
+                        "(compatible energy), so what is left is the coupling across rungs; bound 1e-3 as the "
+                        "other mls_conservative cases (measured 3.2e-5; 2.4e-4 with the plain leap-frog)", "(E − E0 − W)/max(|E0|, |E|, |W|) from summary.json",
                         fmt=".2e", bfmt="g"))
     return checks

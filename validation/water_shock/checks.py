@@ -91,8 +91,9 @@ def _checks(r):
               bfmt="g"),
         Check(NAME, label, "energy balance (E − E0 − W)/W", r["energy_balance_error"], "", "|·| ≤",
               1e-3 if cons else 0.01,
-              "the conservative forms close to the time error (measured 5e-5; mls_conservative 2e-5 to 6e-5), "
-              "bound 1e-3 (test_water_shock.cpp)" if cons
+              "the conservative forms close to round-off with global steps (compatible energy, docs/theory.md; "
+              "measured ≤ 1.6e-15) and to the coupling across rungs with individual steps (mls_conservative "
+              "1.0e-5 to 2.4e-5), bound 1e-3 (test_water_shock.cpp)" if cons
               else "a validation allows the MLS form 1 % (the accuracy asked of the other answers); its "
               "formulation loses 0.7–8.8 % in these shocks (test_water_shock.cpp keeps 10 % as a regression guard)",
               "conservation of energy with the piston's work", fmt=".2e", bfmt=".0e",
