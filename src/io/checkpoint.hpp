@@ -24,8 +24,9 @@ namespace undex {
 /// file in HDF5's 1.8 format, whose superblock and object headers carry checksums (Hdf5File).
 /// 7: the rung census of the last full big step (rung_census/) and the summary's censuses
 /// of the snapshots so far (output/rungs_at_snapshots), so that a restarted run with
-/// individual time steps reports what the uninterrupted one does.
-inline constexpr std::int64_t kCheckpointFormat = 7;
+/// individual time steps reports what the uninterrupted one does. 8: the particles'
+/// work_rate (v·a at the last evaluation), which the next step's compatible heat starts from.
+inline constexpr std::int64_t kCheckpointFormat = 8;
 
 /// Where the outputs of a run stand: what run.cpp keeps besides the Simulation, so that a
 /// restarted run writes what the uninterrupted one would have.
