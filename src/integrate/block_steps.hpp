@@ -82,10 +82,10 @@ class BlockSteps {
     begin_[i] = now_;
     end_[i] = now_ + len;
     const double half = 0.5 * seconds(len);
-    double ke = 0.0;
-    for (int k = 0; k < D; ++k) ke += P.v[k][i] * P.v[k][i];
-    kinetic0_[i] = 0.5 * ke;
-    workRate0_[i] = P.workRate[i];
+    if (compatible_) {
+      kinetic0_[i] = 0.5 * norm2(P.velocity(i));
+      workRate0_[i] = P.workRate[i];
+    }
     for (int k = 0; k < D; ++k) vHalf_[k][i] = P.v[k][i] + half * P.a[k][i];
     rhoHalf_[i] = P.rho[i] + half * P.drho[i];
     eHalf_[i] = P.e[i] + half * P.de[i];
@@ -118,14 +118,11 @@ class BlockSteps {
   /// evaluated (LeapFrog::finalKick).
   void close(Particles<D>& P, std::size_t i) const {
     const double half = 0.5 * seconds(end_[i] - begin_[i]);
-    double ke = 0.0;
-    for (int k = 0; k < D; ++k) {
-      P.v[k][i] = vHalf_[k][i] + half * P.a[k][i];
-      ke += P.v[k][i] * P.v[k][i];
-    }
+    for (int k = 0; k < D; ++k) P.v[k][i] = vHalf_[k][i] + half * P.a[k][i];
     P.rho[i] = rhoHalf_[i] + half * P.drho[i];
     P.e[i] = eHalf_[i] + half * P.de[i];
-    if (compatible_) P.e[i] += compatibleHeat(half, workRate0_[i], P.workRate[i], kinetic0_[i], 0.5 * ke);
+    if (compatible_)
+      P.e[i] += compatibleHeat(half, workRate0_[i], P.workRate[i], kinetic0_[i], 0.5 * norm2(P.velocity(i)));
     P.h[i] = hHalf_[i] + half * P.dh[i];
   }
 

@@ -27,10 +27,10 @@ class LeapFrog {
 #pragma omp parallel for schedule(static) if (static_cast<long>(n) > kParallelThreshold)
     for (long li = 0; li < static_cast<long>(n); ++li) {
       const auto i = static_cast<std::size_t>(li);
-      double ke = 0.0;
-      for (int k = 0; k < D; ++k) ke += P.v[k][i] * P.v[k][i];
-      kinetic0_[i] = 0.5 * ke;
-      workRate0_[i] = P.workRate[i];
+      if (compatible_) {
+        kinetic0_[i] = 0.5 * norm2(P.velocity(i));
+        workRate0_[i] = P.workRate[i];
+      }
       for (int k = 0; k < D; ++k) {
         vHalf_[k][i] = P.v[k][i] + half * P.a[k][i];
         P.x[k][i] += dt * vHalf_[k][i];
@@ -52,14 +52,11 @@ class LeapFrog {
 #pragma omp parallel for schedule(static) if (static_cast<long>(n) > kParallelThreshold)
     for (long li = 0; li < static_cast<long>(n); ++li) {
       const auto i = static_cast<std::size_t>(li);
-      double ke = 0.0;
-      for (int k = 0; k < D; ++k) {
-        P.v[k][i] = vHalf_[k][i] + half * P.a[k][i];
-        ke += P.v[k][i] * P.v[k][i];
-      }
+      for (int k = 0; k < D; ++k) P.v[k][i] = vHalf_[k][i] + half * P.a[k][i];
       P.rho[i] = rhoHalf_[i] + half * P.drho[i];
       P.e[i] = eHalf_[i] + half * P.de[i];
-      if (compatible_) P.e[i] += compatibleHeat(half, workRate0_[i], P.workRate[i], kinetic0_[i], 0.5 * ke);
+      if (compatible_)
+        P.e[i] += compatibleHeat(half, workRate0_[i], P.workRate[i], kinetic0_[i], 0.5 * norm2(P.velocity(i)));
       P.h[i] = hHalf_[i] + half * P.dh[i];
     }
   }
