@@ -10,6 +10,7 @@
 #include "boundary/ghost_source.hpp"
 #include "boundary/velocity_program.hpp"
 #include "core/parallel.hpp"
+#include "core/parallel_errors.hpp"
 #include "core/particles.hpp"
 #include "core/scratch_vectors.hpp"
 
@@ -65,6 +66,8 @@ class MirrorWalls : public GhostSource<D> {
       // ranges': the same mirrors in the same order as on one thread.
       const int threads = static_cast<long>(n) > kParallelThreshold ? omp_get_max_threads() : 1;
       resizeGrowing(rangeStart_, static_cast<std::size_t>(threads) + 1);
+      ParallelErrors errors;  // the arrays grow (allocate) inside the region
+      bool grown = false;
 #pragma omp parallel num_threads(threads) if (threads > 1)
       {
         const auto t = static_cast<std::size_t>(omp_get_thread_num());
@@ -78,10 +81,13 @@ class MirrorWalls : public GhostSource<D> {
         {
           rangeStart_[0] = n;
           for (std::size_t u = 0; u < nt; ++u) rangeStart_[u + 1] += rangeStart_[u];
-          P.resizeState(rangeStart_[nt]);
-        }
+          errors.run([&] {
+            P.resizeState(rangeStart_[nt]);
+            grown = true;
+          });
+        }  // the single's barrier: every thread sees `grown`
         std::size_t g = rangeStart_[t];
-        for (std::size_t j = first; j < last; ++j) {
+        for (std::size_t j = first; grown && j < last; ++j) {
           if (!near(j)) continue;
           P.copyState(j, g);
           P.x[w.axis][g] = 2.0 * w.position - P.x[w.axis][j];
@@ -89,6 +95,7 @@ class MirrorWalls : public GhostSource<D> {
           ++g;
         }
       }
+      errors.rethrow();
     }
   }
 
