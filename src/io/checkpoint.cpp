@@ -130,7 +130,7 @@ CheckpointInfo readCheckpointInfo(std::span<const char> image, const std::string
 }
 
 template <int D>
-std::vector<char> checkpointImage(const std::string& fileName, const Checkpoint<D>& c) {
+std::vector<char> checkpointImage(const std::string& fileName, const CheckpointView<D>& c) {
   const auto& s = c.state;
   std::size_t expected = c.caseToml.size() + (std::size_t{1} << 16);  // the arrays, and room for the rest
   s.particles.forEachField([&](const FieldInfo&, const auto& v) { expected += v.size() * sizeof(v[0]); });
@@ -190,7 +190,7 @@ std::vector<char> checkpointImage(const std::string& fileName, const Checkpoint<
 }
 
 template <int D>
-void writeCheckpoint(const std::filesystem::path& file, const Checkpoint<D>& c) {
+void writeCheckpoint(const std::filesystem::path& file, const CheckpointView<D>& c) {
   try {
     const std::vector<char> image = checkpointImage(file.string(), c);
     AtomicFile out(file);
@@ -312,17 +312,17 @@ Checkpoint<D> readCheckpoint(std::span<const char> image, const std::string& nam
   return readWhole<D>(name, [&] { return Hdf5File::openImage(image, name); });
 }
 
-template void writeCheckpoint<1>(const std::filesystem::path&, const Checkpoint<1>&);
-template void writeCheckpoint<2>(const std::filesystem::path&, const Checkpoint<2>&);
-template void writeCheckpoint<3>(const std::filesystem::path&, const Checkpoint<3>&);
+template void writeCheckpoint<1>(const std::filesystem::path&, const CheckpointView<1>&);
+template void writeCheckpoint<2>(const std::filesystem::path&, const CheckpointView<2>&);
+template void writeCheckpoint<3>(const std::filesystem::path&, const CheckpointView<3>&);
 template Checkpoint<1> readCheckpoint<1>(const std::filesystem::path&);
 template Checkpoint<2> readCheckpoint<2>(const std::filesystem::path&);
 template Checkpoint<3> readCheckpoint<3>(const std::filesystem::path&);
 template Checkpoint<1> readCheckpoint<1>(std::span<const char>, const std::string&);
 template Checkpoint<2> readCheckpoint<2>(std::span<const char>, const std::string&);
 template Checkpoint<3> readCheckpoint<3>(std::span<const char>, const std::string&);
-template std::vector<char> checkpointImage<1>(const std::string&, const Checkpoint<1>&);
-template std::vector<char> checkpointImage<2>(const std::string&, const Checkpoint<2>&);
-template std::vector<char> checkpointImage<3>(const std::string&, const Checkpoint<3>&);
+template std::vector<char> checkpointImage<1>(const std::string&, const CheckpointView<1>&);
+template std::vector<char> checkpointImage<2>(const std::string&, const CheckpointView<2>&);
+template std::vector<char> checkpointImage<3>(const std::string&, const CheckpointView<3>&);
 
 }  // namespace undex

@@ -95,6 +95,22 @@ struct Checkpoint {
   OutputProgress output;
 };
 
+/// What writeCheckpoint writes: a Checkpoint whose parts are read in place (the run's
+/// own Simulation::stateView()), so that writing one copies no particle array.
+template <int D>
+struct CheckpointView {
+  const std::string& undexVersion;
+  const std::string& caseToml;
+  const std::string& caseSource;
+  typename Simulation<D>::StateView state;
+  const OutputProgress& output;
+};
+
+template <int D>
+CheckpointView<D> viewOf(const Checkpoint<D>& c) {
+  return {c.undexVersion, c.caseToml, c.caseSource, Simulation<D>::viewOf(c.state), c.output};
+}
+
 /// What can be read without knowing the dimension.
 struct CheckpointInfo {
   std::string undexVersion;
@@ -116,13 +132,21 @@ CheckpointInfo readCheckpointInfo(std::span<const char> image, const std::string
 /// The bytes of the checkpoint file of `c`, built in memory (see Hdf5File on why): what
 /// writeCheckpoint writes. `fileName` stands for the file in HDF5's messages.
 template <int D>
-std::vector<char> checkpointImage(const std::string& fileName, const Checkpoint<D>& c);
+std::vector<char> checkpointImage(const std::string& fileName, const CheckpointView<D>& c);
+template <int D>
+std::vector<char> checkpointImage(const std::string& fileName, const Checkpoint<D>& c) {
+  return checkpointImage(fileName, viewOf(c));
+}
 
 /// Writes to `file`.tmp and renames it into place, so a killed run leaves the previous
 /// checkpoint whole. Throws CheckpointError when it cannot be written (a full disk): the
 /// .tmp is removed then, and the previous checkpoint left as it was.
 template <int D>
-void writeCheckpoint(const std::filesystem::path& file, const Checkpoint<D>& c);
+void writeCheckpoint(const std::filesystem::path& file, const CheckpointView<D>& c);
+template <int D>
+void writeCheckpoint(const std::filesystem::path& file, const Checkpoint<D>& c) {
+  writeCheckpoint(file, viewOf(c));
+}
 
 /// Reads and checks a whole checkpoint (header as readCheckpointInfo, dimension D, the
 /// arrays' lengths consistent, ids unique and not negative). Throws CheckpointError naming the file.

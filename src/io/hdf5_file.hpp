@@ -333,44 +333,40 @@ class Hdf5File {
   }
 
   /// The core driver's buffer of a file being written, allocated through these callbacks
-  /// (H5Pset_file_image_callbacks) so that its last state is copied out when the file closes.
+  /// (H5Pset_file_image_callbacks) as a std::vector that the driver writes into and that
+  /// stays when the file closes, so that image() moves it out instead of copying it (a copy
+  /// would take as much memory again as the particles, at the run's peak).
   struct CoreBuffer {
-    std::size_t allocated = 0;  ///< the size of the driver's buffer
-    std::vector<char> bytes;    ///< the buffer at close
+    std::vector<char> bytes;  ///< the driver's buffer, then the file's bytes at close
     bool closed = false;
-    bool outOfMemory = false;  ///< the copy at close failed (no exception may cross HDF5's C frames)
+    bool outOfMemory = false;  ///< a growth failed (no exception may cross HDF5's C frames)
 
     static CoreBuffer& of(void* udata) { return *static_cast<CoreBuffer*>(udata); }
     // Zeroed, as the driver's own buffer is: HDF5 leaves gaps it never writes, and the
     // bytes of the file must not depend on what the memory held before.
-    static void* allocate(std::size_t size, H5FD_file_image_op_t, void* udata) {
-      of(udata).allocated = size;
-      return std::calloc(size, 1);
+    static void* allocate(std::size_t size, H5FD_file_image_op_t, void* udata) noexcept {
+      return of(udata).resize(size);
     }
     static void* copy(void* dest, const void* src, std::size_t size, H5FD_file_image_op_t, void*) {
       return std::memcpy(dest, src, size);
     }
-    static void* reallocate(void* ptr, std::size_t size, H5FD_file_image_op_t, void* udata) {
-      CoreBuffer& b = of(udata);
-      void* p = std::realloc(ptr, size);
-      if (!p) return nullptr;
-      if (size > b.allocated) std::memset(static_cast<char*>(p) + b.allocated, 0, size - b.allocated);
-      b.allocated = size;
-      return p;
+    static void* reallocate(void*, std::size_t size, H5FD_file_image_op_t, void* udata) noexcept {
+      return of(udata).resize(size);
     }
-    static herr_t release(void* ptr, H5FD_file_image_op_t op, void* udata) noexcept {
+    static herr_t release(void*, H5FD_file_image_op_t op, void* udata) noexcept {
       CoreBuffer& b = of(udata);
-      if (op == H5FD_FILE_IMAGE_OP_FILE_CLOSE && ptr) {
-        const char* bytes = static_cast<const char*>(ptr);
-        try {
-          b.bytes.assign(bytes, bytes + b.allocated);
-          b.closed = true;
-        } catch (const std::bad_alloc&) {
-          b.outOfMemory = true;
-        }
-      }
-      std::free(ptr);
+      if (op == H5FD_FILE_IMAGE_OP_FILE_CLOSE) b.closed = true;  // the bytes stay for image()
+      else b.bytes = {};
       return 0;
+    }
+    void* resize(std::size_t size) noexcept {
+      try {
+        bytes.resize(size);  // zero-fills what it adds
+        return bytes.data();
+      } catch (const std::bad_alloc&) {
+        outOfMemory = true;
+        return nullptr;
+      }
     }
     static void* share(void* udata) { return udata; }  // the property list's copies: this one buffer
     static herr_t keep(void*) { return 0; }             // owned by the Hdf5File

@@ -318,21 +318,23 @@ RunOutcome runSetUp(SetUp<D>& setUp, const CaseSpec& c, const RunOptions& o, Clo
   if (restart) lastCheckpoint = o.restart;
   double nextCheckpoint = nextCheckpointTime(c, sim.time()), lastCheckpointWall = 0.0;
   auto saveCheckpoint = [&]() -> std::optional<RunOutcome> {  // the failed outcome, if it fails
-    Checkpoint<D> ck{kVersion, resolvedCaseToml(c), c.source, sim.state(), {}};
-    ck.output.nextSnapshot = next;
-    ck.output.snapshotTimes = snapshotTimesWritten;
-    ck.output.wallSeconds = resumed.wallSeconds + elapsed();
-    ck.output.restarts = restarts;
-    ck.output.rungsAtSnapshots = censuses.dump();
+    OutputProgress progress;
+    progress.nextSnapshot = next;
+    progress.snapshotTimes = snapshotTimesWritten;
+    progress.wallSeconds = resumed.wallSeconds + elapsed();
+    progress.restarts = restarts;
+    progress.rungsAtSnapshots = censuses.dump();
     if (diag) {
       diag->flush();
       for (const auto& f : diag->rowFiles())
-        ck.output.appendedFiles.emplace_back(fs::relative(f, o.outDir).generic_string(),
-                                             fs::exists(f) ? fs::file_size(f) : 0);
-      ck.output.accumulators = diag->saveState();
+        progress.appendedFiles.emplace_back(fs::relative(f, o.outDir).generic_string(),
+                                            fs::exists(f) ? fs::file_size(f) : 0);
+      progress.accumulators = diag->saveState();
     }
+    const std::string version = kVersion, caseToml = resolvedCaseToml(c);
     try {
-      writeCheckpoint(checkpointFile, ck);
+      // The particles read in place: a copy would double the run's memory while it writes.
+      writeCheckpoint(checkpointFile, CheckpointView<D>{version, caseToml, c.source, sim.stateView(), progress});
     } catch (const CheckpointError& e) {
       log << "ERROR: " << e.what() << "\n";
       log.flush();

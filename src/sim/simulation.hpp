@@ -87,9 +87,28 @@ class Simulation {
     std::size_t cutCount = 0;
     RungCensus census;  ///< rungCensus(): the next snapshot reports it if no full big step comes first
   };
+  /// The same read in place, for writing a checkpoint without a copy of the particles
+  /// (the largest part of a run's memory). Valid while the Simulation is not stepped.
+  struct StateView {
+    const Particles<D>& particles;
+    const std::array<std::vector<double>, D>& markerX;
+    const std::array<std::vector<double>, D>& markerV;
+    const RunCounters& counters;
+    double t, dtFirst, dtLast, boundaryPower, boundaryWork, cellSize, cellRadius;
+    std::size_t cutCount;
+    const RungCensus& census;
+  };
   State state() const {
     return State{P_,           layer_.positions(), layer_.velocities(), counters_, t_, dtFirst_, dtLast_, boundaryPower_,
                  boundaryWork_, cells_.cellSize(), cells_.defaultRadius(), cutCount_, census_};
+  }
+  StateView stateView() const {
+    return StateView{P_,           layer_.positions(), layer_.velocities(), counters_, t_, dtFirst_, dtLast_, boundaryPower_,
+                     boundaryWork_, cells_.cellSize(), cells_.defaultRadius(), cutCount_, census_};
+  }
+  static StateView viewOf(const State& s) {
+    return StateView{s.particles,    s.markerX,   s.markerV,  s.counters, s.t,        s.dtFirst,  s.dtLast,
+                     s.boundaryPower, s.boundaryWork, s.cellSize, s.cellRadius, s.cutCount, s.census};
   }
   /// Continue from a saved state. *this must be freshly built from the same case: what the
   /// case determines stays, the rest is replaced. Throws std::invalid_argument when the
