@@ -36,7 +36,7 @@ enable_language(C)  # FindHDF5 compiles a C test program
 find_package(HDF5 REQUIRED COMPONENTS C)  # checkpoints (src/io/checkpoint.cpp)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # the checkpoints' SHA-256 digests (src/io/sha256.cpp)
 # Regions shaped by an STL surface: reading, orientation, signed distance, volume
-# (src/geometry/closed_surface.cpp).
+# (src/geometry/stl_module/, the module undex_stl.so that src/geometry/closed_surface.cpp loads).
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore IOGeometry)
 
 add_library(undex_warnings INTERFACE)
@@ -79,12 +79,21 @@ configure_file(src/core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/core/versio
 
 file(GLOB_RECURSE UNDEX_LIB_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/src/*.cpp)
-list(FILTER UNDEX_LIB_SOURCES EXCLUDE REGEX ".*/src/app/.*")
+list(FILTER UNDEX_LIB_SOURCES EXCLUDE REGEX ".*/src/(app|geometry/stl_module)/.*")
+
+# VTK in a module of its own, loaded (dlopen) only by a run with an STL region: linked in,
+# its libraries took 18 MB of resident memory in every process. Beside the executables.
+add_library(undex_stl MODULE ${CMAKE_SOURCE_DIR}/src/geometry/stl_module/vtk_surface.cpp)
+target_include_directories(undex_stl PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(undex_stl PRIVATE ${VTK_LIBRARIES} undex_warnings)
+set_target_properties(undex_stl PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin
+                      CXX_VISIBILITY_PRESET hidden)
 
 add_library(undex_lib STATIC ${UNDEX_LIB_SOURCES})
 target_include_directories(undex_lib PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(undex_lib PUBLIC tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json
-                      OpenMP::OpenMP_CXX PRIVATE HDF5::HDF5 OpenSSL::Crypto ${VTK_LIBRARIES} undex_warnings)
+                      OpenMP::OpenMP_CXX PRIVATE HDF5::HDF5 OpenSSL::Crypto ${CMAKE_DL_LIBS} undex_warnings)
+add_dependencies(undex_lib undex_stl)  # whatever links the library can read STL surfaces
 # sqrt and friends never set errno: lets the compiler keep the neighbour sums in registers
 # (with errno, each sqrt carries a call path that spills them). Results are unchanged.
 target_compile_options(undex_lib PUBLIC -fno-math-errno)

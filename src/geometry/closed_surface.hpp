@@ -1,4 +1,4 @@
-// A closed triangulated surface read from an STL file (VTK behind a small interface).
+// A closed triangulated surface read from an STL file (VTK, in a module loaded on demand, behind a small interface).
 #pragma once
 
 #include <array>
@@ -13,8 +13,11 @@ namespace undex {
 /// volume and the bounds. VTK does the work (vtkSTLReader, vtkFeatureEdges,
 /// vtkPolyDataNormals, vtkImplicitPolyDataDistance, vtkMassProperties): it is the library
 /// the project's plots already use, and it gives the reader, the orientation, the signed
-/// distance and the volume in one well-kept package. Not thread-safe: the distance query
-/// reuses one cell locator, so set-up calls it from one thread.
+/// distance and the volume in one well-kept package. It lives in a module of its own
+/// (undex_stl.so beside the executable, geometry/stl_module/), loaded when the first
+/// surface is read: linked into undex, VTK's libraries took 18 MB of every process's
+/// memory. Not thread-safe: the distance query reuses one cell locator, so set-up calls it
+/// from one thread.
 class ClosedSurface {
  public:
   /// Reads and checks `path` (ASCII or binary STL). Throws std::runtime_error with the
