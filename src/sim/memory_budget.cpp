@@ -18,22 +18,24 @@
 namespace undex {
 
 double bytesPerParticle(int dimension) {
-  // Measured: peak resident set ("Maximum resident set size" of /usr/bin/time -v) of
-  // `undex run` on a box [0, 1]^D of ideal gas (two states, walls on every face, 5 steps,
-  // no snapshots, the final checkpoint written), two threads, at two particle counts per
-  // dimension; the figure is the slope between them against real + mirror particles (the
-  // base, ~13 MB, is the program itself). Per mode, in bytes per particle:
-  //              particles (real + mirror)   mls global   mls individual   mls_conservative global / individual
-  //   D = 1      1.0e5 → 1.0e6               741          794              801 / 927
-  //   D = 2      1.04e5 → 1.01e6             888          939              983 / 1247
-  //   D = 3      5.12e5 → 1.19e6             984          1030             1225 / 1820
+  // Measured (bench/memory_slope.sh): peak resident set ("Maximum resident set size" of
+  // /usr/bin/time -v) of `undex run` on a box [0, 1]^D of ideal gas (two states, walls on
+  // every face, 5 steps, no snapshots, the final checkpoint written), two threads, at two
+  // particle counts per dimension; the figure is the slope between them against the lattice
+  // sites and mirror particles estimateSize counts (the base, ~11 MB, is the program itself).
+  // Per mode, in bytes per particle:
+  //              particles (sites + mirrors)   mls global   mls individual   mls_conservative global / individual
+  //   D = 1      1.0e5 → 1.0e6                 446          501              526 / 651
+  //   D = 2      1.15e5 → 1.01e6               533          585              634 / 902
+  //   D = 3      6.36e5 → 1.60e6               589          635              767 / 1318
   // The figure is the worst mode's (mls_conservative with individual steps), rounded up.
-  // Most of it is the neighbour caches of the right-hand side and, at the end, the
-  // checkpoint: the state copied once and its HDF5 image built in memory.
+  // Most of it is the particle store, the neighbour caches of the right-hand side, with
+  // individual steps the neighbours the limiter reads, and at the end the checkpoint's HDF5
+  // image, built in memory.
   switch (dimension) {
-    case 1: return 950.0;
-    case 2: return 1300.0;
-    default: return 1900.0;
+    case 1: return 700.0;
+    case 2: return 950.0;
+    default: return 1350.0;
   }
 }
 

@@ -67,19 +67,19 @@ TEST(SizeBounds, ACaseBeyondTheMachinesMemoryIsRefusedBeforeAllocating) {
     EXPECT_TRUE(contains(o.output, "key 'particles.dx': dx = 1e-12 m over the domain [0, 1] m lays ~1e+12 particles "
                                    "and ~6 mirror particles: ~"))
         << o.output;
-    EXPECT_TRUE(contains(o.output, "at 950 bytes per particle, more than the memory limit")) << o.output;
+    EXPECT_TRUE(contains(o.output, "at 700 bytes per particle, more than the memory limit")) << o.output;
     EXPECT_TRUE(contains(o.output, "physical memory") || contains(o.output, "cgroup memory limit")) << o.output;
     EXPECT_FALSE(fs::exists(dir.path / "out")) << "a refused run writes nothing";
   }
 }
 
 TEST(SizeBounds, MaxMemoryLowersTheLimit) {
-  // 10⁵ particles at 950 bytes: ~91 MiB.
+  // 10⁵ particles at 700 bytes: ~67 MiB.
   const testing::TempDir dir("size_bounds_option");
   const Outcome refused = undex({"run", kSod, "--set", "particles.dx=1e-5", "--max-memory=50M", "-q", "-o",
                                  (dir.path / "out").string()});
   EXPECT_EQ(refused.status, 2) << refused.output;
-  EXPECT_TRUE(contains(refused.output, "lays ~1e+05 particles and ~6 mirror particles: ~90.6 MiB at 950 bytes per "
+  EXPECT_TRUE(contains(refused.output, "lays ~1e+05 particles and ~6 mirror particles: ~66.8 MiB at 700 bytes per "
                                        "particle, more than the memory limit 50 MiB (--max-memory=50M) (use a larger "
                                        "particles.dx, a smaller domain (geometry.min, geometry.max) or a larger "
                                        "--max-memory)"))
@@ -89,8 +89,8 @@ TEST(SizeBounds, MaxMemoryLowersTheLimit) {
   EXPECT_EQ(info.status, 0) << info.output;
   EXPECT_TRUE(contains(info.output, "limit 1 GiB (--max-memory=1G)")) << info.output;
   // The estimate, printed before set-up, is the count the set-up lays.
-  EXPECT_TRUE(contains(info.output, "\nsize        ~10000 lattice sites and ~6 mirror particles before set-up: ~9.07 "
-                                    "MiB at 950 bytes per particle"))
+  EXPECT_TRUE(contains(info.output, "\nsize        ~10000 lattice sites and ~6 mirror particles before set-up: ~6.68 "
+                                    "MiB at 700 bytes per particle"))
       << info.output;
   EXPECT_TRUE(contains(info.output, "\nparticles   10000 real, 6 mirror at t = 0 s\n")) << info.output;
   EXPECT_LT(info.output.find("\nsize "), info.output.find("\nparticles ")) << info.output;

@@ -96,7 +96,7 @@ TEST(MemoryBudget, TheMirrorCountIsTheMirrorsMade) {
 }
 
 TEST(MemoryBudget, ARunBeyondTheLimitIsRefusedNamingTheEstimate) {
-  // 10⁴ particles and 6 mirrors of 950 bytes in 1D: 9.07 MiB, above a 1 MiB limit.
+  // 10⁴ particles and 6 mirrors of 700 bytes in 1D: 6.68 MiB, above a 1 MiB limit.
   const CaseSpec c = testing::loadCase("sod.toml", {"particles.dx=1e-4"});
   EXPECT_NO_THROW(checkMemory(c, {100e6, "--max-memory=100M"}));
   try {
@@ -105,7 +105,7 @@ TEST(MemoryBudget, ARunBeyondTheLimitIsRefusedNamingTheEstimate) {
   } catch (const CaseError& e) {
     EXPECT_EQ(e.key(), "particles.dx");
     EXPECT_EQ(e.reason(), "dx = 0.0001 m over the domain [0, 1] m lays ~1e+04 particles and ~6 mirror particles: "
-                          "~9.07 MiB at 950 bytes per particle, more than the memory limit 1 MiB (--max-memory=1M)");
+                          "~6.68 MiB at 700 bytes per particle, more than the memory limit 1 MiB (--max-memory=1M)");
     EXPECT_NE(std::string(e.what()).find("or a larger --max-memory"), std::string::npos) << e.what();
   }
   // 2D: the product of the axes' counts, mirrors included.
@@ -115,7 +115,7 @@ TEST(MemoryBudget, ARunBeyondTheLimitIsRefusedNamingTheEstimate) {
     ADD_FAILURE() << "expected a CaseError";
   } catch (const CaseError& e) {
     EXPECT_EQ(e.reason(), "dx = 1e-05 m over the domain [0, 1] × [0, 0.02] m lays ~2e+08 particles and ~6.12e+05 "
-                          "mirror particles: ~243 GiB at 1300 bytes per particle, more than the memory limit 8 GiB "
+                          "mirror particles: ~177 GiB at 950 bytes per particle, more than the memory limit 8 GiB "
                           "(physical memory)");
     EXPECT_EQ(std::string(e.what()).find("--max-memory"), std::string::npos) << e.what();
   }
