@@ -36,6 +36,7 @@ struct ProcessOptions {
   /// RLIMIT_FSIZE [bytes], 0 for none: a write past it fails with EFBIG, as a full disk
   /// fails with ENOSPC (SIGXFSZ is ignored, so the write returns the error).
   rlim_t fileSizeLimit = 0;
+  std::string program = kUndex;  ///< the executable (a copy of undex elsewhere, say)
 };
 
 /// The arguments of `undex run cases/<name>.toml --set S... --threads 1 -q -o out`, then `extra`.
@@ -52,7 +53,7 @@ inline std::vector<std::string> runCaseArgs(const std::string& name, const std::
 /// Starts `undex args...` with stdout and stderr to `log`; returns its pid (−1 on failure).
 inline pid_t spawnUndex(const std::vector<std::string>& args, const std::filesystem::path& log,
                         const ProcessOptions& options = {}) {
-  std::vector<std::string> argStore{kUndex};
+  std::vector<std::string> argStore{options.program};
   argStore.insert(argStore.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (auto& a : argStore) argv.push_back(a.data());
@@ -74,7 +75,7 @@ inline pid_t spawnUndex(const std::vector<std::string>& args, const std::filesys
     signal(SIGXFSZ, SIG_IGN);
     if (setrlimit(RLIMIT_FSIZE, &limit) != 0) _exit(127);
   }
-  execve(kUndex.c_str(), argv.data(), envp.data());
+  execve(options.program.c_str(), argv.data(), envp.data());
   _exit(127);
 }
 
