@@ -42,14 +42,10 @@ std::vector<std::string> caseArgs(const fs::path& out, const std::vector<std::st
                               {"time.end=4e-6", "output.interval=1e-6", "output.checkpoint_interval=1e-6"}, out, extra);
 }
 
-struct Outcome {
-  int status;
-  std::string output;  ///< stdout and stderr
-};
+using testing::Outcome;
 
 Outcome runWith(const std::vector<std::string>& args, const std::string& failAlloc, const fs::path& log) {
-  const int status = testing::runUndex(args, log, {.env = {"UNDEX_FAIL_ALLOC=" + failAlloc}});
-  return {status, testing::slurp(log)};
+  return testing::runUndexOutput(args, log, {.env = {"UNDEX_FAIL_ALLOC=" + failAlloc}});
 }
 
 /// The heap allocations of `args` from the start of main (UNDEX_FAIL_ALLOC=count).

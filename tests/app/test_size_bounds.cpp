@@ -23,16 +23,11 @@ namespace fs = std::filesystem;
 const std::string kSod = std::string(UNDEX_SOURCE_DIR) + "/cases/sod.toml";
 const std::string kWaterShock = std::string(UNDEX_SOURCE_DIR) + "/cases/water_shock.toml";
 
-struct Outcome {
-  int status;
-  std::string output;  ///< stdout and stderr
-};
+using testing::Outcome;
 
 Outcome undex(const std::vector<std::string>& args) {
   const testing::TempDir dir("size_bounds_log");
-  const fs::path log = dir.path / "undex.log";
-  const int status = testing::runUndex(args, log);
-  return {status, testing::slurp(log)};
+  return testing::runUndexOutput(args, dir.path / "undex.log");
 }
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <string>
 
+#include "support/stl_files.hpp"
 #include "support/temp_dir.hpp"
 #include "support/undex_process.hpp"
 
@@ -46,42 +47,18 @@ density = 1.0
 pressure = 1.0
 )";
 
-void writeCube(const fs::path& file) {
-  const double a = 0.01;
-  const double v[8][3] = {{0, 0, 0}, {a, 0, 0}, {a, a, 0}, {0, a, 0}, {0, 0, a}, {a, 0, a}, {a, a, a}, {0, a, a}};
-  const int tri[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
-                          {2, 3, 7}, {2, 7, 6}, {1, 2, 6}, {1, 6, 5}, {0, 4, 7}, {0, 7, 3}};
-  std::ofstream out(file);
-  out << "solid cube\n";
-  for (const auto& t : tri) {
-    out << "facet normal 0 0 0\nouter loop\n";
-    for (const int k : t) out << "vertex " << v[k][0] << ' ' << v[k][1] << ' ' << v[k][2] << '\n';
-    out << "endloop\nendfacet\n";
-  }
-  out << "endsolid cube\n";
-}
-
-struct Outcome {
-  int status;
-  std::string output;  ///< stdout and stderr
-};
-
-Outcome undex(const std::vector<std::string>& args, const fs::path& dir, const std::string& program) {
-  const fs::path log = dir / "undex.out";
-  testing::ProcessOptions options;
-  options.program = program;
-  const int status = testing::runUndex(args, log, options);
-  return {status, testing::slurp(log)};
+testing::Outcome undex(const std::vector<std::string>& args, const fs::path& dir, const std::string& program) {
+  return testing::runUndexOutput(args, dir / "undex.out", {.program = program});
 }
 
 TEST(StlModule, AnStlCaseLoadsItAndOneWithoutItStopsNamingTheKeyAndTheModule) {
   const testing::TempDir dir("stl_module");
-  writeCube(dir.path / "cube.stl");
+  std::ofstream(dir.path / "cube.stl") << testing::cubeStl(0.01);
   const std::string caseFile = (dir.path / "case.toml").string();
   std::ofstream(caseFile) << kCase;
 
   // Beside the built module: the region is laid from the surface.
-  const Outcome info = undex({"info", caseFile}, dir.path, testing::kUndex);
+  const testing::Outcome info = undex({"info", caseFile}, dir.path, testing::kUndex);
   EXPECT_EQ(info.status, 0) << info.output;
   EXPECT_NE(info.output.find("stl of 'gas': 125 sites"), std::string::npos) << info.output;
 
@@ -90,11 +67,11 @@ TEST(StlModule, AnStlCaseLoadsItAndOneWithoutItStopsNamingTheKeyAndTheModule) {
   fs::create_directories(lone.parent_path());
   fs::copy_file(testing::kUndex, lone);
   fs::permissions(lone, fs::perms::owner_all);
-  const Outcome sod = undex({"info", std::string(UNDEX_SOURCE_DIR) + "/cases/sod.toml"}, dir.path, lone.string());
+  const testing::Outcome sod = undex({"info", std::string(UNDEX_SOURCE_DIR) + "/cases/sod.toml"}, dir.path, lone.string());
   EXPECT_EQ(sod.status, 0) << sod.output;
 
   const fs::path out = dir.path / "out";
-  const Outcome refused = undex({"run", caseFile, "-q", "-o", out.string()}, dir.path, lone.string());
+  const testing::Outcome refused = undex({"run", caseFile, "-q", "-o", out.string()}, dir.path, lone.string());
   EXPECT_EQ(refused.status, 2) << refused.output;
   EXPECT_NE(refused.output.find("key 'regions[1].file': cannot load the STL module " +
                                 (lone.parent_path() / "undex_stl.so").string()),

@@ -11,6 +11,7 @@
 
 #include "geometry/closed_surface.hpp"
 #include "geometry/shape.hpp"
+#include "support/stl_files.hpp"
 #include "support/temp_dir.hpp"
 
 namespace undex {
@@ -126,25 +127,6 @@ TEST(Shape, VolumesByQuadratureMatchTheClosedForms) {
   EXPECT_FALSE(exactVolume(h, 3, 0).has_value());
 }
 
-/// An ASCII STL of the cube [0, a]³, two triangles per face; `flip` reverses the winding of
-/// every other triangle (orientation is then VTK's to fix), `drop` leaves one out.
-std::string cubeStl(double a, bool flip, bool drop) {
-  const double v[8][3] = {{0, 0, 0}, {a, 0, 0}, {a, a, 0}, {0, a, 0}, {0, 0, a}, {a, 0, a}, {a, a, a}, {0, a, a}};
-  const int tri[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
-                          {2, 3, 7}, {2, 7, 6}, {1, 2, 6}, {1, 6, 5}, {0, 4, 7}, {0, 7, 3}};
-  std::string s = "solid cube\n";
-  for (int t = 0; t < 12; ++t) {
-    if (drop && t == 5) continue;
-    int i0 = tri[t][0], i1 = tri[t][1], i2 = tri[t][2];
-    if (flip && t % 2 == 1) std::swap(i1, i2);
-    s += " facet normal 0 0 0\n  outer loop\n";
-    for (const int i : {i0, i1, i2}) s += "   vertex " + std::to_string(v[i][0]) + " " + std::to_string(v[i][1]) + " " +
-                                          std::to_string(v[i][2]) + "\n";
-    s += "  endloop\n endfacet\n";
-  }
-  return s + "endsolid cube\n";
-}
-
 std::string write(const testing::TempDir& dir, const std::string& name, const std::string& text) {
   const std::string path = (dir.path / name).string();
   std::ofstream(path) << text;
@@ -153,7 +135,7 @@ std::string write(const testing::TempDir& dir, const std::string& name, const st
 
 TEST(ClosedSurface, ReadsAnStlCubeWithAnyWinding) {
   const testing::TempDir dir("stl_cube");
-  const auto s = ClosedSurface::readStl(write(dir, "cube.stl", cubeStl(2.0, true, false)));
+  const auto s = ClosedSurface::readStl(write(dir, "cube.stl", testing::cubeStl(2.0, true, false)));
   EXPECT_EQ(s->triangles(), 12u);
   EXPECT_NEAR(s->volume(), 8.0, 1e-9);
   const double centre[3] = {1.0, 1.0, 1.0}, out[3] = {3.0, 1.0, 1.0}, near[3] = {1.0, 1.0, 1.75};
@@ -176,7 +158,7 @@ TEST(ClosedSurface, RefusesOpenMissingAndForeignFiles) {
     }
     return std::string("(no error)");
   };
-  const std::string open = reason(write(dir, "open.stl", cubeStl(1.0, false, true)));
+  const std::string open = reason(write(dir, "open.stl", testing::cubeStl(1.0, false, true)));
   EXPECT_NE(open.find("is not a closed surface: 3 edges"), std::string::npos) << open;
   const std::string missing = reason((dir.path / "nothing.stl").string());
   EXPECT_NE(missing.find("no such file"), std::string::npos) << missing;

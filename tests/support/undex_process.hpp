@@ -143,6 +143,19 @@ inline std::string slurp(const std::filesystem::path& f) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+/// What a finished `undex` said: its exit status (as exitStatus) and its stdout and stderr.
+struct Outcome {
+  int status;
+  std::string output;
+};
+
+/// Runs `undex args...` to its end, its output to `log`; returns the status and the output.
+inline Outcome runUndexOutput(const std::vector<std::string>& args, const std::filesystem::path& log,
+                              const ProcessOptions& options = {}) {
+  const int status = runUndex(args, log, options);
+  return {status, slurp(log)};
+}
+
 /// Every file under `dir` and its bytes, by its path in `dir` ("snapshots/0001.csv"), but
 /// those whose path is in `except`.
 inline std::map<std::string, std::string> filesUnder(const std::filesystem::path& dir,
